@@ -1,0 +1,83 @@
+// The `evermap` command line: parses flags, runs one subcommand, and maps
+// errors to exit codes (0 ok, 1 runtime/data error, 2 usage error).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "app_context.h"
+#include "evermap/core/error.h"
+
+#ifndef EVERMAP_VERSION
+#define EVERMAP_VERSION "unknown"
+#endif
+
+namespace {
+
+using evermap::ExitCode;
+
+int Code(ExitCode c) { return static_cast<int>(c); }
+
+// `evermap help [command...]`: the help of the named (sub)command.
+void AddHelpCommand(CLI::App& root) {
+  auto* help = root.add_subcommand("help", "Show help for evermap or one of its commands");
+  auto* words = new std::vector<std::string>();  // lives as long as the process
+  help->add_option("command", *words, "Command path, e.g. `rawlog info`");
+  help->callback([&root, words] {
+    CLI::App* target = &root;
+    std::string path = root.get_name();
+    for (const std::string& w : *words) {
+      CLI::App* next = nullptr;
+      try {
+        next = target->get_subcommand(w);
+      } catch (const CLI::OptionNotFound&) {
+      }
+      if (next == nullptr) throw evermap::UsageError("unknown command \"" + w + "\"");
+      target = next;
+      path += " " + w;
+    }
+    // Format directly: App::help() would describe the selected `help` command.
+    std::cout << target->get_formatter()->make_help(target, path, CLI::AppFormatMode::Normal);
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  evermap::app::AppContext ctx;
+  CLI::App root(
+      "evermap: long-term mapping, localisation and navigation for service robots in changing "
+      "offices (adaptive spherical views + spectral maps, on MRPT)",
+      "evermap");
+  root.set_version_flag("--version", "evermap " EVERMAP_VERSION);
+  root.add_flag("-v,--verbose", ctx.verbose, "More log output (-v info, -vv debug)");
+  root.add_flag("--quiet", ctx.quiet, "Only errors; no progress line");
+  root.require_subcommand(1);
+  root.fallthrough();
+  root.parse_complete_callback([&ctx] { ctx.ApplyFlags(); });
+
+  AddHelpCommand(root);
+  evermap::app::AddRawlogCommands(root, ctx);
+
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return root.exit(e);
+  } catch (const CLI::ParseError& e) {
+    root.exit(e);
+    return Code(ExitCode::kUsageError);
+  } catch (const evermap::UsageError& e) {
+    std::fprintf(stderr, "evermap: %s\n", e.what());
+    return Code(ExitCode::kUsageError);
+  } catch (const evermap::Error& e) {
+    std::fprintf(stderr, "evermap: error: %s\n", e.what());
+    return Code(ExitCode::kRuntimeError);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "evermap: internal error: %s\n", e.what());
+    return Code(ExitCode::kRuntimeError);
+  }
+  return ctx.exit_code;
+}

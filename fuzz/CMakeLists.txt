@@ -1,0 +1,4 @@
+# Build with: CXX=clang++-14 cmake -S . -B build-fuzz -DEVERMAP_FUZZERS=ON
+# Run e.g.:   build-fuzz/fuzz/fuzz_container -max_total_time=60 corpus/
+evermap_add_fuzzer(container SOURCES fuzz_container.cpp DEPS evermap::core)
+evermap_add_fuzzer(ini SOURCES fuzz_ini.cpp DEPS evermap::core)

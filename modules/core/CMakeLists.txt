@@ -1,0 +1,20 @@
+evermap_add_module(core
+  SOURCES
+    src/atomic_file.cpp
+    src/byte_io.cpp
+    src/container.cpp
+    src/crc32.cpp
+    src/error.cpp
+    src/ini.cpp
+    src/logging.cpp
+    src/options.cpp
+    src/progress.cpp
+    src/text.cpp
+    src/time.cpp
+  PUBLIC_DEPS
+    Eigen3::Eigen
+  PRIVATE_DEPS
+    mrpt::config
+    mrpt::system
+    ZLIB::ZLIB
+)

@@ -1,0 +1,16 @@
+evermap_add_module(io
+  SOURCES
+    src/byte_source.cpp
+    src/entry_codec.cpp
+    src/entry_decoder.cpp
+    src/rawlog_scan.cpp
+    src/rawlog_summary.cpp
+    src/sandbox.cpp
+  PUBLIC_DEPS
+    evermap::core
+  PRIVATE_DEPS
+    mrpt::obs
+    mrpt::maps
+    mrpt::serialization
+    ZLIB::ZLIB
+)

@@ -1,0 +1,17 @@
+evermap_add_test(core
+  SOURCES
+    test_atomic_file.cpp
+    test_byte_io.cpp
+    test_container.cpp
+    test_ini.cpp
+    test_options.cpp
+    test_progress.cpp
+    test_text.cpp
+    test_time.cpp
+  DEPS evermap::core
+  LABELS core)
+
+evermap_add_test(ini_files
+  SOURCES test_ini_files.cpp
+  DEPS evermap::core evermap::io evermap::test_support
+  LABELS core)

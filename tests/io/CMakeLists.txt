@@ -1,0 +1,6 @@
+evermap_add_test(io
+  SOURCES
+    test_rawlog_corruption.cpp
+    test_rawlog_datasets.cpp
+  DEPS evermap::io evermap::core evermap::test_support mrpt::obs
+  LABELS io)
