@@ -38,7 +38,7 @@ bool WriteAll(int fd, const uint8_t* data, size_t size) {
 }
 
 // Virtual memory the process already has mapped (shared libraries...).
-uint64_t CurrentAddressSpace() {
+[[maybe_unused]] uint64_t CurrentAddressSpace() {
   std::ifstream statm("/proc/self/statm");
   uint64_t pages = 0;
   statm >> pages;
