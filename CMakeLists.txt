@@ -65,6 +65,7 @@ endif()
 
 add_subdirectory(modules/core)
 add_subdirectory(modules/io)
+add_subdirectory(modules/spectral)
 add_subdirectory(app)
 if(EVERMAP_TESTS)
   add_subdirectory(tests)

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
 
   AddHelpCommand(root);
   evermap::app::AddRawlogCommands(root, ctx);
+  evermap::app::AddSpectralCommands(root, ctx);
 
   try {
     root.parse(argc, argv);

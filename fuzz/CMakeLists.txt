@@ -2,3 +2,5 @@
 # Run e.g.:   build-fuzz/fuzz/fuzz_container -max_total_time=60 corpus/
 evermap_add_fuzzer(container SOURCES fuzz_container.cpp DEPS evermap::core)
 evermap_add_fuzzer(ini SOURCES fuzz_ini.cpp DEPS evermap::core)
+evermap_add_fuzzer(timeline SOURCES fuzz_timeline.cpp DEPS evermap::spectral)
+evermap_add_fuzzer(model SOURCES fuzz_model.cpp DEPS evermap::spectral)

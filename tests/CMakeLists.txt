@@ -1,4 +1,5 @@
 add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(spectral)
 add_subdirectory(e2e)

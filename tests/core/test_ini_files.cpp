@@ -10,6 +10,8 @@
 #include "evermap/core/ini.h"
 #include "evermap/core/options.h"
 #include "evermap/io/rawlog_scan.h"
+#include "evermap/spectral/nonuniform_model.h"
+#include "evermap/spectral/uniform_model.h"
 #include "test_files.h"
 
 namespace evermap {
@@ -23,6 +25,10 @@ const std::map<std::string, Loader>& Owners() {
   static const std::map<std::string, Loader> owners = {
       {"rawlog_reader",
        [](const config::IniSection& s) { config::LoadOptions<io::RawlogScanOptions>(s); }},
+      {"spectral_uniform",
+       [](const config::IniSection& s) { config::LoadOptions<spectral::UniformOptions>(s); }},
+      {"spectral_nonuniform",
+       [](const config::IniSection& s) { config::LoadOptions<spectral::NonUniformOptions>(s); }},
   };
   return owners;
 }
@@ -59,6 +65,19 @@ TEST(ShippedIni, RawlogDefaultsMatchTheCode) {
   const io::RawlogScanOptions defaults;
   EXPECT_EQ(shipped.decoder_memory_mb, defaults.decoder_memory_mb);
   EXPECT_EQ(shipped.stall_timeout_s, defaults.stall_timeout_s);
+}
+
+TEST(ShippedIni, SpectralDefaultsMatchTheCode) {
+  const auto ini =
+      config::IniFile::Load((evermap::testing::SourceDir() / "ini/spectral.ini").string());
+  EXPECT_EQ(config::LoadOptions<spectral::UniformOptions>(ini.Section("spectral_uniform")),
+            spectral::UniformOptions{});
+  const auto n = config::LoadOptions<spectral::NonUniformOptions>(ini.Section("spectral_nonuniform"));
+  const spectral::NonUniformOptions d;
+  EXPECT_EQ(n.base_period_s, d.base_period_s);
+  EXPECT_EQ(n.harmonics, d.harmonics);
+  EXPECT_EQ(n.order, d.order);
+  EXPECT_EQ(n.min_span_periods, d.min_span_periods);
 }
 
 TEST(ShippedIni, RawlogOptionsRejectBadValues) {

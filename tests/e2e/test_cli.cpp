@@ -22,7 +22,8 @@ TEST(Cli, HelpListsTheCommands) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* path : {"rawlog", "rawlog info"}) {
+  for (const char* path : {"rawlog", "rawlog info", "spectral", "spectral fit", "spectral predict",
+                           "spectral eval", "spectral info"}) {
     const auto via_flag = Evermap(std::string(path) + " --help");
     EXPECT_EQ(via_flag.exit_code, 0) << path;
     const auto via_help = Evermap(std::string("help ") + path);

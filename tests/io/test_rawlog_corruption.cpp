@@ -30,7 +30,7 @@ Scan ScanFile(const std::filesystem::path& path) {
   // These rawlogs are small: a tight memory budget makes a hostile size
   // field fail fast instead of zero-filling gigabytes first.
   RawlogScanOptions options;
-  options.decoder_memory_mb = 256;
+  options.decoder_memory_mb = 64;
   Scan scan;
   scan.outcome = ScanRawlog(path.string(), options,
                             [&](const EntryInfo& e) { scan.entries.push_back(e); });

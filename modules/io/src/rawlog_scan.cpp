@@ -2,6 +2,7 @@
 
 #include <signal.h>
 
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 
@@ -51,7 +52,12 @@ ScanOutcome FromAbnormalExit(const std::string& path, const SandboxExit& exit,
       break;
     case SandboxExit::Kind::kExited:
       if (exit.exit_code == kSandboxSanitizerReport) {
-        throw std::logic_error("the rawlog decoder process reported a sanitizer error (see above)");
+        if (!ReportIsInForeignCode(exit.child_stderr)) {
+          std::fputs(exit.child_stderr.c_str(), stderr);
+          throw std::logic_error("the rawlog decoder process reported a sanitizer error");
+        }
+        why = "decoding it crashed MRPT's deserialiser (caught by AddressSanitizer)";
+        break;
       }
       why = "the decoder process failed (exit code " + std::to_string(exit.exit_code) + ")";
       break;

@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
@@ -45,8 +46,9 @@ bool WriteAll(int fd, const uint8_t* data, size_t size) {
   return pages * static_cast<uint64_t>(::sysconf(_SC_PAGESIZE));
 }
 
-[[noreturn]] void ChildMain(int fd, const SandboxLimits& limits,
+[[noreturn]] void ChildMain(int fd, int stderr_fd, const SandboxLimits& limits,
                             const std::function<void(MessageSink&)>& child_main) {
+  if (stderr_fd >= 0) ::dup2(stderr_fd, STDERR_FILENO);
   rlimit no_core{0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);
 #ifndef EVERMAP_SANDBOX_ASAN
@@ -77,6 +79,22 @@ bool WriteAll(int fd, const uint8_t* data, size_t size) {
 
 }  // namespace
 
+bool ReportIsInForeignCode(const std::string& report) {
+  // Frames "#0" and "#1" are the faulting function and its caller (#0 is
+  // often a sanitizer interceptor such as memset).
+  for (const char* frame : {"    #0 ", "    #1 "}) {
+    const size_t at = report.find(frame);
+    if (at == std::string::npos) continue;
+    const size_t end = report.find('\n', at);
+    const std::string line = report.substr(at, end == std::string::npos ? end : end - at);
+    if (line.find("/libmrpt-") != std::string::npos ||
+        line.find("/libopencv_") != std::string::npos) {
+      return true;
+    }
+  }
+  return false;
+}
+
 bool MessageSink::Send(std::span<const uint8_t> message) {
   const auto size = static_cast<uint32_t>(message.size());
   uint8_t header[4];
@@ -89,19 +107,38 @@ SandboxExit RunSandboxed(const SandboxLimits& limits,
                          const std::function<void(std::span<const uint8_t>)>& on_message) {
   int fds[2];
   if (::pipe(fds) != 0) throw IoError(ErrnoMessage("cannot create a pipe", errno));
+  // Under AddressSanitizer MRPT's (uninstrumented) crashes on bad data are
+  // reported by ASan instead of ending in a signal: capture the child's
+  // stderr so the parent can tell them from evermap bugs.
+  std::FILE* child_stderr = nullptr;
+#ifdef EVERMAP_SANDBOX_ASAN
+  child_stderr = std::tmpfile();
+#endif
   std::fflush(nullptr);  // do not duplicate buffered output in the child
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int err = errno;
     ::close(fds[0]);
     ::close(fds[1]);
+    if (child_stderr != nullptr) std::fclose(child_stderr);
     throw IoError(ErrnoMessage("cannot start the decoder process", err));
   }
   if (pid == 0) {
     ::close(fds[0]);
-    ChildMain(fds[1], limits, child_main);
+    ChildMain(fds[1], child_stderr != nullptr ? ::fileno(child_stderr) : -1, limits, child_main);
   }
   ::close(fds[1]);
+  auto read_child_stderr = [&]() {
+    std::string text;
+    if (child_stderr == nullptr) return text;
+    std::rewind(child_stderr);
+    char buf[4096];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof(buf), child_stderr)) > 0) text.append(buf, n);
+    std::fclose(child_stderr);
+    child_stderr = nullptr;
+    return text;
+  };
 
   SandboxExit result;
   std::vector<uint8_t> buffer;
@@ -147,11 +184,13 @@ SandboxExit RunSandboxed(const SandboxLimits& limits,
     ::kill(pid, SIGKILL);
     ::close(fds[0]);
     reap();
+    read_child_stderr();
     throw;
   }
   if (stalled || broken) ::kill(pid, SIGKILL);
   ::close(fds[0]);
   const int status = reap();
+  result.child_stderr = read_child_stderr();
   if (stalled) {
     result.kind = SandboxExit::Kind::kStalled;
   } else if (WIFSIGNALED(status)) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace evermap::io {
@@ -35,7 +36,14 @@ struct SandboxExit {
   Kind kind = Kind::kExited;
   int exit_code = 0;  // kExited
   int signal = 0;     // kSignaled
+  // Sanitizer builds only: what the child wrote to stderr (its sanitizer
+  // report when exit_code == kSandboxSanitizerReport).
+  std::string child_stderr;
 };
+
+// True when a sanitizer report's innermost frames are in MRPT or OpenCV,
+// i.e. the uninstrumented decoder crashed on bad data (not an evermap bug).
+bool ReportIsInForeignCode(const std::string& report);
 
 // Exit code of a child whose work threw an unexpected exception.
 inline constexpr int kSandboxUncaughtException = 70;

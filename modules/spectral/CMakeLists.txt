@@ -1,0 +1,16 @@
+evermap_add_module(spectral
+  SOURCES
+    src/fft_plan_cache.cpp
+    src/model_file.cpp
+    src/nonuniform_model.cpp
+    src/order_selection.cpp
+    src/outlier_set.cpp
+    src/spectral_array.cpp
+    src/timeline.cpp
+    src/uniform_model.cpp
+  PUBLIC_DEPS
+    evermap::core
+  PRIVATE_DEPS
+    PkgConfig::FFTW3
+    Threads::Threads
+)
