@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "app_context.h"
 #include "evermap/core/error.h"
@@ -20,7 +21,7 @@ int Code(ExitCode c) { return static_cast<int>(c); }
 // `evermap help [command...]`: the help of the named (sub)command.
 void AddHelpCommand(CLI::App& root) {
   auto* help = root.add_subcommand("help", "Show help for evermap or one of its commands");
-  auto* words = new std::vector<std::string>();  // lives as long as the process
+  auto words = std::make_shared<std::vector<std::string>>();  // owned by the callback
   help->add_option("command", *words, "Command path, e.g. `rawlog info`");
   help->callback([&root, words] {
     CLI::App* target = &root;

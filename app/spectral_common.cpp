@@ -66,15 +66,7 @@ spectral::Model FitModel(const std::string& kind, const spectral::Timeline& time
   spectral::NonUniformOptions o = options.nonuniform;
   o.order = order;
   spectral::NonUniformModel model(o, timeline.t0_s);
-  std::vector<double> t, v;
-  t.reserve(timeline.size());
-  v.reserve(timeline.size());
-  for (size_t i = 0; i < timeline.size(); ++i) {
-    if (std::isnan(timeline.values[i])) continue;  // unknown: a gap
-    t.push_back(timeline.times_s[i]);
-    v.push_back(timeline.values[i]);
-  }
-  model.Add(t, v);
+  model.Add(KnownSamples(timeline));  // unknown samples are gaps
   return model;
 }
 
@@ -84,15 +76,23 @@ double Estimate(const spectral::Model& model, double t_s) {
 
 size_t ModelBytes(const spectral::Model& model) { return spectral::EncodeModel(model).size(); }
 
+std::vector<spectral::TimedSample> KnownSamples(const spectral::Timeline& timeline) {
+  std::vector<spectral::TimedSample> samples;
+  samples.reserve(timeline.size());
+  for (size_t i = 0; i < timeline.size(); ++i) {
+    if (!std::isnan(timeline.values[i])) samples.push_back({timeline.times_s[i], timeline.values[i]});
+  }
+  return samples;
+}
+
+spectral::SampleErrors Score(const spectral::Model& model,
+                             std::span<const spectral::TimedSample> samples) {
+  return spectral::EvaluatePredictor(samples, [&model](double t) { return Estimate(model, t); });
+}
+
 size_t OutlierCount(const spectral::Model& model, const spectral::Timeline& train) {
   if (const auto* u = std::get_if<spectral::UniformModel>(&model)) return u->outliers().size();
-  size_t wrong = 0;
-  for (size_t i = 0; i < train.size(); ++i) {
-    const double v = train.values[i];
-    if (std::isnan(v)) continue;
-    wrong += spectral::StateOf(Estimate(model, train.times_s[i])) != spectral::StateOf(v);
-  }
-  return wrong;
+  return Score(model, KnownSamples(train)).mismatches;
 }
 
 std::vector<int> ParseOrders(const std::string& text) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "evermap/spectral/model_file.h"
+#include "evermap/spectral/order_selection.h"
 #include "evermap/spectral/timeline.h"
 
 namespace evermap::app {
@@ -26,6 +27,11 @@ spectral::Model FitModel(const std::string& kind, const spectral::Timeline& time
                          const SpectralOptions& options, int order);
 
 double Estimate(const spectral::Model& model, double t_s);
+// The timeline's known samples (unknowns are gaps).
+std::vector<spectral::TimedSample> KnownSamples(const spectral::Timeline& timeline);
+// Thresholded error, MSE and mismatches of the model on `samples`.
+spectral::SampleErrors Score(const spectral::Model& model,
+                             std::span<const spectral::TimedSample> samples);
 // Bytes of the model's encoded file.
 size_t ModelBytes(const spectral::Model& model);
 // The size of the lossless outlier set: the uniform model's stored interval

@@ -26,29 +26,6 @@ struct EvalArgs {
   bool json = false;
 };
 
-struct Score {
-  double error = 0.0;  // mean of (estimate >= 0.5) != (s >= 0.5) over known samples
-  double mse = 0.0;    // mean of (estimate - s)^2
-};
-
-Score Evaluate(const spectral::Model& model, const spectral::Timeline& tl) {
-  Score score;
-  size_t n = 0;
-  for (size_t i = 0; i < tl.size(); ++i) {
-    const double s = tl.values[i];
-    if (std::isnan(s)) continue;
-    const double p = Estimate(model, tl.times_s[i]);
-    score.error += spectral::StateOf(p) != spectral::StateOf(s);
-    score.mse += (p - s) * (p - s);
-    ++n;
-  }
-  if (n > 0) {
-    score.error /= static_cast<double>(n);
-    score.mse /= static_cast<double>(n);
-  }
-  return score;
-}
-
 // In the one-per-line form each file continues the timeline of the one
 // before it (the door week, then day 8, then day 9).
 std::vector<spectral::Timeline> ReadAll(const EvalArgs& a) {
@@ -68,6 +45,8 @@ void RunEval(const EvalArgs& a, AppContext& ctx) {
   const SpectralOptions options = LoadSpectralOptions(a.ini);
   const std::vector<spectral::Timeline> timelines = ReadAll(a);
   const spectral::Timeline& train = timelines[0];
+  std::vector<std::vector<spectral::TimedSample>> known;
+  for (const auto& tl : timelines) known.push_back(KnownSamples(tl));
 
   nlohmann::json rows = nlohmann::json::array();
   for (int order : orders) {
@@ -75,7 +54,7 @@ void RunEval(const EvalArgs& a, AppContext& ctx) {
     const spectral::Model model = FitModel(a.kind, train, options, order);
     const double fit_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    const Score on_train = Evaluate(model, train);
+    const spectral::SampleErrors on_train = Score(model, known[0]);
     nlohmann::json row = {{"order", order},
                           {"fit_ms", fit_ms},
                           {"bytes", ModelBytes(model)},
@@ -84,7 +63,7 @@ void RunEval(const EvalArgs& a, AppContext& ctx) {
                           {"train_mse", on_train.mse},
                           {"tests", nlohmann::json::array()}};
     for (size_t k = 1; k < timelines.size(); ++k) {
-      const Score s = Evaluate(model, timelines[k]);
+      const spectral::SampleErrors s = Score(model, known[k]);
       row["tests"].push_back({{"file", a.tests[k - 1]}, {"error", s.error}, {"mse", s.mse}});
     }
     rows.push_back(row);

@@ -80,17 +80,23 @@ bool WriteAll(int fd, const uint8_t* data, size_t size) {
 }  // namespace
 
 bool ReportIsInForeignCode(const std::string& report) {
-  // Frames "#0" and "#1" are the faulting function and its caller (#0 is
-  // often a sanitizer interceptor such as memset).
-  for (const char* frame : {"    #0 ", "    #1 "}) {
-    const size_t at = report.find(frame);
-    if (at == std::string::npos) continue;
-    const size_t end = report.find('\n', at);
-    const std::string line = report.substr(at, end == std::string::npos ? end : end - at);
+  // Walk the first stack trace from the innermost frame: sanitizer runtime
+  // and inlined standard-library frames say nothing; the first frame in MRPT
+  // or OpenCV (the uninstrumented decoder, entered from evermap's
+  // DecodeEntries) before any evermap frame means the decoder failed on bad
+  // data; an evermap frame first means an evermap bug.
+  size_t pos = report.find("    #0 ");
+  while (pos != std::string::npos) {
+    const size_t end = report.find('\n', pos);
+    const std::string line = report.substr(pos, end == std::string::npos ? end : end - pos);
     if (line.find("/libmrpt-") != std::string::npos ||
         line.find("/libopencv_") != std::string::npos) {
       return true;
     }
+    if (line.find(" in evermap::") != std::string::npos) return false;
+    if (end == std::string::npos) break;
+    pos = end + 1;
+    if (report.compare(pos, 5, "    #") != 0) break;  // end of the first trace
   }
   return false;
 }

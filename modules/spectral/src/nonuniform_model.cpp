@@ -352,11 +352,26 @@ double NonUniformModel::EstimateRaw(double t_s) const {
   return p;
 }
 
+void WriteCandidateOptions(ByteWriter& w, const NonUniformOptions& o) {
+  w.F64(o.base_period_s);
+  w.VarU64(static_cast<uint64_t>(o.harmonics));
+  w.F64Vector(o.extra_periods_s);
+}
+
+void ReadCandidateOptions(ByteReader& r, std::string_view what, NonUniformOptions& o) {
+  o.base_period_s = r.F64();
+  const uint64_t harmonics = r.VarU64();
+  if (harmonics > static_cast<uint64_t>(kMaxHarmonics)) {
+    r.Fail(std::string(what) + ": harmonics " + std::to_string(harmonics) +
+           " above the maximum " + std::to_string(kMaxHarmonics));
+  }
+  o.harmonics = static_cast<int>(harmonics);
+  o.extra_periods_s = r.F64Vector("extra periods");
+}
+
 void NonUniformModel::Serialize(ByteWriter& w) const {
   w.U8(kFormatVersion);
-  w.F64(options_.base_period_s);
-  w.VarU64(static_cast<uint64_t>(options_.harmonics));
-  w.F64Vector(options_.extra_periods_s);
+  WriteCandidateOptions(w, options_);
   w.VarU64(static_cast<uint64_t>(options_.order));
   w.F64(options_.min_span_periods);
   w.Bool(t0_s_.has_value());
@@ -379,14 +394,7 @@ NonUniformModel NonUniformModel::Deserialize(ByteReader& r) {
     r.FailAt(start, "non-uniform model: unsupported version " + std::to_string(version));
   }
   NonUniformOptions o;
-  o.base_period_s = r.F64();
-  const uint64_t harmonics = r.VarU64();
-  if (harmonics > static_cast<uint64_t>(kMaxHarmonics)) {
-    r.Fail("non-uniform model: harmonics " + std::to_string(harmonics) + " above the maximum " +
-           std::to_string(kMaxHarmonics));
-  }
-  o.harmonics = static_cast<int>(harmonics);
-  o.extra_periods_s = r.F64Vector("extra periods");
+  ReadCandidateOptions(r, "non-uniform model", o);
   const uint64_t order = r.VarU64();
   if (order > static_cast<uint64_t>(kMaxOrder)) {
     r.Fail("non-uniform model: order " + std::to_string(order) + " above the maximum");

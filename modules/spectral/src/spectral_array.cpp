@@ -220,9 +220,7 @@ size_t SpectralArray::MemoryBytes() const {
 void SpectralArray::Serialize(ByteWriter& w) const {
   w.U8(kArrayVersion);
   w.F64(t0_s_);
-  w.F64(options_.base_period_s);
-  w.VarU64(static_cast<uint64_t>(options_.harmonics));
-  w.F64Vector(options_.extra_periods_s);
+  WriteCandidateOptions(w, options_);
   w.VarU64(gain_q_.size());
   w.Reserve(gain_q_.size() * 2 + dyn_state_.size() * 6 + comp_.size() * 8);
   for (uint16_t g : gain_q_) w.U16(g);
@@ -243,13 +241,7 @@ SpectralArray SpectralArray::Deserialize(ByteReader& r) {
   SpectralArray a;
   a.t0_s_ = r.F64();
   if (!std::isfinite(a.t0_s_)) r.Fail("spectral array: t0 is not finite");
-  a.options_.base_period_s = r.F64();
-  const uint64_t harmonics = r.VarU64();
-  if (harmonics > static_cast<uint64_t>(kMaxHarmonics)) {
-    r.Fail("spectral array: harmonics " + std::to_string(harmonics) + " above the maximum");
-  }
-  a.options_.harmonics = static_cast<int>(harmonics);
-  a.options_.extra_periods_s = r.F64Vector("extra periods");
+  ReadCandidateOptions(r, "spectral array", a.options_);
   a.options_.order = 0;
   if (auto error = a.options_.Validate()) r.Fail("spectral array options: " + *error);
   a.candidates_ = CandidateSet(a.options_);

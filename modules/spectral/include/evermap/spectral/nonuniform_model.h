@@ -33,6 +33,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "evermap/core/byte_io.h"
@@ -116,6 +117,11 @@ struct SpectralSums {
 std::vector<IndexedComponent> SelectComponents(const CandidateSet& candidates,
                                                const SpectralSums& sums, int order,
                                                double min_span_periods);
+
+// The candidate-period part of the options (base period, harmonics, extra
+// periods) as model and array files store it; the reader bounds harmonics.
+void WriteCandidateOptions(ByteWriter& w, const NonUniformOptions& o);
+void ReadCandidateOptions(ByteReader& r, std::string_view what, NonUniformOptions& o);
 
 class NonUniformModel {
  public:
