@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Sets up what is missing, builds evermap, and runs the current main job on
-# the shipped data: `evermap rawlog info` on every rawlog in rawlogs/, with a
-# text summary on the terminal and JSON reports in out/demo/.
+# Sets up what is missing, builds evermap, and runs the current main jobs on
+# the shipped data: `evermap rawlog info` on every rawlog in rawlogs/, and a
+# FreMEn model of the real office door (train on a week, predict the next two
+# days), with text on the terminal and JSON reports and the model in out/demo/.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
@@ -26,6 +27,16 @@ for rawlog in "$EVERMAP_ROOT"/rawlogs/*.rawlog; do
   "$evermap" rawlog info "$rawlog"
   "$evermap" rawlog info --quiet --json -o "$out/$name.json" "$rawlog"
 done
+door="$EVERMAP_ROOT/tests/data/door-1hz"
 echo
-log "demo done: JSON reports in $out/"
-ls -1 "$out"/*.json
+"$evermap" spectral fit --input "$door/week.txt" --sample-period 1 --kind uniform --order 2 \
+  -o "$out/door.fre"
+"$evermap" spectral info --model "$out/door.fre"
+echo
+"$evermap" spectral eval --train "$door/week.txt" --test "$door/day8.txt" --test "$door/day9.txt" \
+  --sample-period 1 --kind uniform --orders 0-4
+"$evermap" spectral eval --quiet --json --train "$door/week.txt" --test "$door/day8.txt" \
+  --test "$door/day9.txt" --sample-period 1 --kind uniform --orders 0-4 >"$out/door_eval.json"
+echo
+log "demo done: outputs in $out/"
+ls -1 "$out"

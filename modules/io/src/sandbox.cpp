@@ -80,6 +80,12 @@ bool WriteAll(int fd, const uint8_t* data, size_t size) {
 }  // namespace
 
 bool ReportIsInForeignCode(const std::string& report) {
+  // Running out of the allocation budget is how a hostile size field ends
+  // under ASan (RLIMIT_AS cannot be used there): always the input's fault.
+  for (const char* oom : {"allocator is out of memory", "allocation-size-too-big",
+                          "requested allocation size", "SUMMARY: AddressSanitizer: out-of-memory"}) {
+    if (report.find(oom) != std::string::npos) return true;
+  }
   // Walk the first stack trace from the innermost frame: sanitizer runtime
   // and inlined standard-library frames say nothing; the first frame in MRPT
   // or OpenCV (the uninstrumented decoder, entered from evermap's

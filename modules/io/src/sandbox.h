@@ -41,8 +41,10 @@ struct SandboxExit {
   std::string child_stderr;
 };
 
-// True when a sanitizer report's innermost frames are in MRPT or OpenCV,
-// i.e. the uninstrumented decoder crashed on bad data (not an evermap bug).
+// True when a sanitizer report shows the decoder failing on bad data rather
+// than an evermap bug: an allocation beyond the budget, or a fault whose
+// innermost frames are in MRPT or OpenCV (uninstrumented) before any evermap
+// frame.
 bool ReportIsInForeignCode(const std::string& report);
 
 // Exit code of a child whose work threw an unexpected exception.
