@@ -13,14 +13,12 @@
 #include "evermap/core/byte_io.h"
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
+#include "signal_constants.h"
 
 namespace evermap::spectral {
 namespace {
 
-constexpr double kDay = 86400.0;
-constexpr double kWeek = 604800.0;
-constexpr double kPi = std::numbers::pi;
-constexpr double kT0 = 1.7e9;  // a Monday 00:00 is irrelevant: t0 is explicit
+using namespace evermap::spectral::testing;
 
 // Irregular sample times: exponential gaps with mean `mean_gap_s`.
 std::vector<double> IrregularTimes(double duration_s, double mean_gap_s, uint64_t seed) {

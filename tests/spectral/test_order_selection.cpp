@@ -6,14 +6,12 @@
 #include <numbers>
 #include <random>
 #include <vector>
+#include "signal_constants.h"
 
 namespace evermap::spectral {
 namespace {
 
-constexpr double kDay = 86400.0;
-constexpr double kWeek = 604800.0;
-constexpr double kT0 = 1.7e9;
-constexpr double kPi = std::numbers::pi;
+using namespace evermap::spectral::testing;
 
 // Two true components: daily and 8-hourly.
 double TwoComponents(double t) {

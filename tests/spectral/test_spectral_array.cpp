@@ -10,14 +10,12 @@
 
 #include "evermap/core/byte_io.h"
 #include "evermap/core/error.h"
+#include "signal_constants.h"
 
 namespace evermap::spectral {
 namespace {
 
-constexpr double kDay = 86400.0;
-constexpr double kWeek = 604800.0;
-constexpr double kT0 = 1.7e9;
-constexpr double kPi = std::numbers::pi;
+using namespace evermap::spectral::testing;
 
 // States of several kinds observed every 10 minutes for 3 weeks, each state
 // seen in a random ~70% of the epochs (the others are gaps):
