@@ -134,7 +134,7 @@ TEST(MrptDataset, EveryShippedRawlogIsInTheTable) {
 }
 
 TEST(MrptDataset, TelecomLoopTimesMatchTheRecording) {
-  // rawlog-edit --info skips the first sensory frame (224 scans from
+  // rawlog-edit --info counts 224 scans for this sensor (from
   // 09:03:45.97); MRPT's CRawlog and evermap see all 225, from 09:03:45.71.
   RawlogSummary summary;
   ScanRawlog((kMrptDatasets / kDatasets[0].file).string(), {},
@@ -147,7 +147,7 @@ TEST(MrptDataset, TelecomLoopTimesMatchTheRecording) {
 }
 
 // Cross-check with MRPT's own loader, which is trustworthy on clean files.
-// (rawlog-edit --info reports one object fewer for most of these files.)
+// (rawlog-edit --info reports one object fewer for 8 of these 15 files.)
 TEST(MrptDataset, EntryCountsAgreeWithMrptsLoader) {
   mrpt::obs::registerAllClasses_mrpt_obs();
   for (const Expected& x : kDatasets) {
