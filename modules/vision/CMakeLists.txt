@@ -1,0 +1,23 @@
+evermap_add_module(vision
+  SOURCES
+    src/descriptors.cpp
+    src/detector_kind.cpp
+    src/equirect_camera.cpp
+    src/equirect_camera_config.cpp
+    src/feature_extractor.cpp
+    src/feature_options.cpp
+    src/hamming_kernels.cpp
+    src/keypoint_selection.cpp
+    src/matching.cpp
+    src/observation_view.cpp
+    src/spherical_view.cpp
+    src/view_io.cpp
+    src/yaw_histogram.cpp
+  PUBLIC_DEPS
+    evermap::core
+    Eigen3::Eigen
+  PRIVATE_DEPS
+    opencv_core opencv_imgproc opencv_features2d
+    mrpt::obs
+    mrpt::img
+)
