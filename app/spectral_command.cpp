@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -89,8 +90,7 @@ std::vector<double> QueryTimes(const PredictArgs& a) {
   std::vector<double> times;
   if (!a.times.empty()) {
     if (a.from || a.to || a.step) throw UsageError("give either --times or --from/--to/--step");
-    // A times file is a timeline whose states are absent: reuse the parser
-    // through the "t s" form by reading one number per line ourselves.
+    // One time in seconds per line; '#' comments and blank lines allowed.
     const auto bytes = ReadFileBytes(a.times, uint64_t{1} << 32);
     std::istringstream in(std::string(bytes.begin(), bytes.end()));
     std::string line;
@@ -167,7 +167,7 @@ nlohmann::json ModelJson(const std::string& path, const spectral::Model& model) 
   for (const auto& c : components) {
     j["components"].push_back({{"period_h", c.period_s / 3600.0},
                                {"amplitude", c.amplitude},
-                               {"phase_deg", c.phase_rad * 180.0 / M_PI}});
+                               {"phase_deg", c.phase_rad * 180.0 / std::numbers::pi}});
   }
   return j;
 }
