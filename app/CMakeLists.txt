@@ -6,11 +6,19 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     rawlog_report.cpp
     spectral_command.cpp
     spectral_common.cpp
+    sim_command.cpp
+    sim_common.cpp
+    sim_record_command.cpp
     spectral_eval.cpp
+    vision_command.cpp
   DEPS
     evermap::core
     evermap::io
     evermap::spectral
+    evermap::vision
+    evermap::sim
+    mrpt::obs
+    opencv_core opencv_imgproc opencv_imgcodecs
     CLI11::CLI11
     nlohmann_json::nlohmann_json)
 target_compile_definitions(evermap_cli PRIVATE EVERMAP_VERSION="${PROJECT_VERSION}")

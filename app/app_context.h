@@ -30,5 +30,7 @@ void AddOutputOption(CLI::App& cmd, std::string& path, const std::string& what, 
 // Subcommand groups, one file each.
 void AddRawlogCommands(CLI::App& root, AppContext& ctx);
 void AddSpectralCommands(CLI::App& root, AppContext& ctx);
+void AddVisionCommands(CLI::App& root, AppContext& ctx);
+void AddSimCommands(CLI::App& root, AppContext& ctx);
 
 }  // namespace evermap::app

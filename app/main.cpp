@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
   AddHelpCommand(root);
   evermap::app::AddRawlogCommands(root, ctx);
   evermap::app::AddSpectralCommands(root, ctx);
+  evermap::app::AddVisionCommands(root, ctx);
+  evermap::app::AddSimCommands(root, ctx);
 
   try {
     root.parse(argc, argv);

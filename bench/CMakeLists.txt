@@ -4,3 +4,4 @@ target_compile_definitions(bench_io PRIVATE EVERMAP_SOURCE_DIR="${PROJECT_SOURCE
 evermap_add_benchmark(spectral_uniform SOURCES bench_spectral_uniform.cpp DEPS evermap::spectral)
 evermap_add_benchmark(spectral_nonuniform SOURCES bench_spectral_nonuniform.cpp DEPS evermap::spectral)
 evermap_add_benchmark(vision SOURCES bench_vision.cpp DEPS evermap::vision opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d)
+evermap_add_benchmark(sim SOURCES bench_sim.cpp DEPS evermap::sim)

@@ -1,15 +1,19 @@
 // Hot paths of the vision module: feature extraction from a 1024 x 320
 // panorama, 1000 x 1000 binary matching (evermap's kernel and OpenCV's
-// BFMatcher for comparison) and one query against many stored views.
+// BFMatcher for comparison), one query against many stored views, and the
+// relative pose RANSAC (planar 2-point and OpenGV's general 5-point) on 500
+// synthetic correspondences with 40 % outliers.
 // Images: real photos from mrpt-common's datasets laid out as a panorama.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -17,6 +21,7 @@
 
 #include "evermap/vision/features.h"
 #include "evermap/vision/matching.h"
+#include "evermap/vision/relative_pose.h"
 #include "evermap/vision/yaw_histogram.h"
 
 namespace {
@@ -167,5 +172,49 @@ void BM_MatchAgainst1000Views(benchmark::State& state) {
       benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_MatchAgainst1000Views)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// 500 bearing pairs: points 2-10 m away, B at 1 m and 40 deg of yaw from A,
+// 0.05 deg of noise, 40 % of the query bearings replaced by random ones.
+struct Correspondences {
+  std::vector<Eigen::Vector3d> a, b;
+};
+Correspondences MakeCorrespondences() {
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> n(0.0, 1.0), noise(0.0, 0.05 * 3.14159265358979 / 180);
+  std::uniform_real_distribution<double> depth(2.0, 10.0), u01(0.0, 1.0);
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d t(0.8, 0.6, 0.0);
+  auto unit = [&] { return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized(); };
+  auto perturb = [&](const Eigen::Vector3d& f) {
+    return (Eigen::AngleAxisd(noise(rng), unit()) * f).normalized();
+  };
+  Correspondences c;
+  while (c.a.size() < 500) {
+    const Eigen::Vector3d dir = unit();
+    if (std::abs(dir.z()) > 0.8) continue;
+    const Eigen::Vector3d xa = depth(rng) * dir;
+    c.a.push_back(perturb(dir));
+    c.b.push_back(perturb((r.transpose() * (xa - t)).normalized()));
+    if (u01(rng) < 0.4) c.b.back() = unit();
+  }
+  return c;
+}
+
+void BM_RelativePose500(benchmark::State& state) {
+  const Correspondences c = MakeCorrespondences();
+  RelativePoseOptions o;
+  o.model = state.range(0) == 0 ? PoseModel::kPlanar : PoseModel::kGeneral;
+  std::mt19937_64 rng(o.seed);
+  int inliers = 0;
+  for (auto _ : state) {
+    const RelativePose p = EstimateRelativePose(c.a, c.b, o, rng);
+    if (p.status != PoseStatus::kOk) throw std::runtime_error("relative pose benchmark: no pose");
+    inliers = p.inliers;
+    benchmark::DoNotOptimize(p.yaw_rad);
+  }
+  state.SetLabel(std::string(PoseModelName(o.model)));
+  state.counters["inliers"] = inliers;
+}
+BENCHMARK(BM_RelativePose500)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

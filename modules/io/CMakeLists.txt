@@ -5,6 +5,7 @@ evermap_add_module(io
     src/entry_decoder.cpp
     src/rawlog_scan.cpp
     src/rawlog_summary.cpp
+    src/rawlog_writer.cpp
     src/sandbox.cpp
   PUBLIC_DEPS
     evermap::core

@@ -10,6 +10,11 @@ evermap_add_module(vision
     src/keypoint_selection.cpp
     src/matching.cpp
     src/observation_view.cpp
+    src/planar_pose.cpp
+    src/general_pose.cpp
+    src/pose_geometry.cpp
+    src/relative_pose.cpp
+    src/relative_pose_options.cpp
     src/spherical_view.cpp
     src/view_io.cpp
     src/yaw_histogram.cpp
@@ -20,4 +25,5 @@ evermap_add_module(vision
     opencv_core opencv_imgproc opencv_features2d
     mrpt::obs
     mrpt::img
+    opengv
 )

@@ -13,5 +13,5 @@ evermap_add_test(core
 
 evermap_add_test(ini_files
   SOURCES test_ini_files.cpp
-  DEPS evermap::core evermap::io evermap::spectral evermap::test_support
+  DEPS evermap::core evermap::io evermap::spectral evermap::vision evermap::sim evermap::test_support
   LABELS core)

@@ -11,7 +11,15 @@
 #include "evermap/core/options.h"
 #include "evermap/io/rawlog_scan.h"
 #include "evermap/spectral/nonuniform_model.h"
+#include "evermap/sim/recorder.h"
+#include "evermap/sim/rig_options.h"
+#include "evermap/sim/world.h"
 #include "evermap/spectral/uniform_model.h"
+#include "evermap/vision/equirect_camera.h"
+#include "evermap/vision/features.h"
+#include "evermap/vision/matching.h"
+#include "evermap/vision/relative_pose.h"
+#include "evermap/vision/yaw_histogram.h"
 #include "test_files.h"
 
 namespace evermap {
@@ -29,6 +37,23 @@ const std::map<std::string, Loader>& Owners() {
        [](const config::IniSection& s) { config::LoadOptions<spectral::UniformOptions>(s); }},
       {"spectral_nonuniform",
        [](const config::IniSection& s) { config::LoadOptions<spectral::NonUniformOptions>(s); }},
+      {"vision_camera", [](const config::IniSection& s) { vision::EquirectCamera::FromConfig(s); }},
+      {"vision_features",
+       [](const config::IniSection& s) { config::LoadOptions<vision::FeatureOptions>(s); }},
+      {"vision_matching",
+       [](const config::IniSection& s) { config::LoadOptions<vision::MatchOptions>(s); }},
+      {"vision_yaw_histogram",
+       [](const config::IniSection& s) { config::LoadOptions<vision::YawHistogramOptions>(s); }},
+      {"sim_robot", [](const config::IniSection& s) { config::LoadOptions<sim::RobotOptions>(s); }},
+      {"sim_odometry",
+       [](const config::IniSection& s) { config::LoadOptions<sim::OdometryNoiseOptions>(s); }},
+      {"sim_panorama", [](const config::IniSection& s) { config::LoadOptions<sim::PanoramaOptions>(s); }},
+      {"sim_rgbd", [](const config::IniSection& s) { config::LoadOptions<sim::RgbdOptions>(s); }},
+      {"sim_sonar", [](const config::IniSection& s) { config::LoadOptions<sim::SonarOptions>(s); }},
+      {"sim_laser", [](const config::IniSection& s) { config::LoadOptions<sim::LaserOptions>(s); }},
+      {"sim_record", [](const config::IniSection& s) { config::LoadOptions<sim::RecordOptions>(s); }},
+      {"vision_relative_pose",
+       [](const config::IniSection& s) { config::LoadOptions<vision::RelativePoseOptions>(s); }},
   };
   return owners;
 }
@@ -37,6 +62,8 @@ std::vector<std::filesystem::path> ShippedIniFiles() {
   std::vector<std::filesystem::path> files;
   for (const auto& e :
        std::filesystem::recursive_directory_iterator(evermap::testing::SourceDir() / "ini")) {
+    // World files (ini/worlds/) are read whole by sim::World (WorldFilesLoad).
+    if (e.path().parent_path().filename() == "worlds") continue;
     if (e.path().extension() == ".ini") files.push_back(e.path());
   }
   return files;
@@ -56,6 +83,38 @@ TEST(ShippedIni, EveryFileLoadsAndValidates) {
     }
     EXPECT_NO_THROW(ini.ExpectAllConsumed());
   }
+}
+
+TEST(ShippedIni, WorldFilesLoad) {
+  int worlds = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(evermap::testing::SourceDir() / "ini" / "worlds")) {
+    if (e.path().extension() != ".ini") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(sim::World::Load(e.path().string()));
+    ++worlds;
+  }
+  EXPECT_GE(worlds, 1);
+}
+
+TEST(ShippedIni, SimDefaultsMatchTheCode) {
+  const auto ini = config::IniFile::Load((evermap::testing::SourceDir() / "ini/sim.ini").string());
+  const sim::RigOptions shipped = sim::RigOptions::FromIni(ini);
+  const sim::RigOptions defaults;
+  EXPECT_EQ(shipped.robot.radius_m, defaults.robot.radius_m);
+  EXPECT_DOUBLE_EQ(shipped.robot.max_turn_rate_rad_s, defaults.robot.max_turn_rate_rad_s);
+  EXPECT_DOUBLE_EQ(shipped.odometry.rot_std_per_sqrt_m, defaults.odometry.rot_std_per_sqrt_m);
+  EXPECT_DOUBLE_EQ(shipped.odometry.rot_std_per_sqrt_rad, defaults.odometry.rot_std_per_sqrt_rad);
+  EXPECT_EQ(shipped.panorama.width, defaults.panorama.width);
+  EXPECT_DOUBLE_EQ(shipped.panorama.elevation_min_rad, defaults.panorama.elevation_min_rad);
+  EXPECT_DOUBLE_EQ(shipped.panorama.elevation_max_rad, defaults.panorama.elevation_max_rad);
+  EXPECT_DOUBLE_EQ(shipped.rgbd.camera.fx, defaults.rgbd.camera.fx);
+  EXPECT_DOUBLE_EQ(shipped.sonar.cone_rad, defaults.sonar.cone_rad);
+  EXPECT_EQ(shipped.laser.enabled, defaults.laser.enabled);
+  const auto record = config::LoadOptions<sim::RecordOptions>(ini.Section("sim_record"));
+  EXPECT_EQ(record.seed, sim::RecordOptions{}.seed);
+  EXPECT_EQ(record.patrol_period_min, sim::RecordOptions{}.patrol_period_min);
+  EXPECT_DOUBLE_EQ(record.patrol_offset_rad, sim::RecordOptions{}.patrol_offset_rad);
 }
 
 TEST(ShippedIni, RawlogDefaultsMatchTheCode) {
@@ -78,6 +137,53 @@ TEST(ShippedIni, SpectralDefaultsMatchTheCode) {
   EXPECT_EQ(n.harmonics, d.harmonics);
   EXPECT_EQ(n.order, d.order);
   EXPECT_EQ(n.min_span_periods, d.min_span_periods);
+}
+
+TEST(ShippedIni, VisionDefaultsMatchTheCode) {
+  const auto ini =
+      config::IniFile::Load((evermap::testing::SourceDir() / "ini/vision.ini").string());
+  EXPECT_EQ(vision::EquirectCamera::FromConfig(ini.Section("vision_camera")),
+            vision::EquirectCamera::SquarePixels(1024, 320));
+  const auto f = config::LoadOptions<vision::FeatureOptions>(ini.Section("vision_features"));
+  const vision::FeatureOptions fd;
+  EXPECT_EQ(f.detector, fd.detector);
+  EXPECT_EQ(f.max_features, fd.max_features);
+  EXPECT_EQ(f.bucket_cols, fd.bucket_cols);
+  EXPECT_EQ(f.bucket_rows, fd.bucket_rows);
+  EXPECT_EQ(f.candidate_factor, fd.candidate_factor);
+  EXPECT_NEAR(f.elevation_min_rad, fd.elevation_min_rad, 1e-12);
+  EXPECT_NEAR(f.elevation_max_rad, fd.elevation_max_rad, 1e-12);
+  EXPECT_EQ(f.fast_threshold, fd.fast_threshold);
+  EXPECT_EQ(f.pyramid_levels, fd.pyramid_levels);
+  EXPECT_EQ(f.pyramid_scale, fd.pyramid_scale);
+  EXPECT_EQ(f.akaze_threshold, fd.akaze_threshold);
+  EXPECT_EQ(f.sift_contrast_threshold, fd.sift_contrast_threshold);
+  const auto m = config::LoadOptions<vision::MatchOptions>(ini.Section("vision_matching"));
+  const vision::MatchOptions md;
+  EXPECT_EQ(m.ratio, md.ratio);
+  EXPECT_EQ(m.mutual, md.mutual);
+  EXPECT_EQ(m.max_hamming_distance, md.max_hamming_distance);
+  const auto y = config::LoadOptions<vision::YawHistogramOptions>(ini.Section("vision_yaw_histogram"));
+  const vision::YawHistogramOptions yd;
+  EXPECT_EQ(y.bins, yd.bins);
+  EXPECT_EQ(y.min_matches, yd.min_matches);
+  EXPECT_EQ(y.min_inliers, yd.min_inliers);
+  EXPECT_EQ(y.min_peak_ratio, yd.min_peak_ratio);
+  EXPECT_NEAR(y.inlier_tolerance_rad, yd.inlier_tolerance_rad, 1e-4);
+  EXPECT_EQ(y.refine_iterations, yd.refine_iterations);
+  const auto p = config::LoadOptions<vision::RelativePoseOptions>(ini.Section("vision_relative_pose"));
+  const vision::RelativePoseOptions pd;
+  EXPECT_EQ(p.model, pd.model);
+  EXPECT_EQ(p.general_solver, pd.general_solver);
+  EXPECT_NEAR(p.inlier_threshold_rad, pd.inlier_threshold_rad, 1e-12);
+  EXPECT_EQ(p.max_iterations, pd.max_iterations);
+  EXPECT_EQ(p.confidence, pd.confidence);
+  EXPECT_EQ(p.min_matches, pd.min_matches);
+  EXPECT_EQ(p.min_inliers, pd.min_inliers);
+  EXPECT_EQ(p.min_inlier_ratio, pd.min_inlier_ratio);
+  EXPECT_EQ(p.rotation_only_ratio, pd.rotation_only_ratio);
+  EXPECT_EQ(p.refine, pd.refine);
+  EXPECT_EQ(p.seed, pd.seed);
 }
 
 TEST(ShippedIni, RawlogOptionsRejectBadValues) {

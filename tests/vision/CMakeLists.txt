@@ -5,6 +5,8 @@ evermap_add_test(vision
     test_features.cpp
     test_matching.cpp
     test_observation_view.cpp
+    test_relative_pose.cpp
+    test_relative_pose_panoramas.cpp
     test_spherical_view.cpp
     test_yaw_histogram.cpp
     test_yaw_panoramas.cpp

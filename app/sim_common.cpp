@@ -1,0 +1,41 @@
+#include "sim_common.h"
+
+#include <filesystem>
+#include <numbers>
+
+#include "evermap/core/error.h"
+#include "evermap/core/ini.h"
+#include "evermap/core/options.h"
+
+namespace evermap::app {
+
+sim::World LoadWorldArg(const std::string& world) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(world) && world.find('/') == std::string::npos && fs::path(world).extension().empty()) {
+    const std::string named = "ini/worlds/" + world + ".ini";
+    if (fs::exists(named)) return sim::World::Load(named);
+    throw UsageError("--world " + world + ": no such file, and no " + named + " (run from the evermap "
+                     "directory or give the path of a world file)");
+  }
+  return sim::World::Load(world);
+}
+
+SimConfig LoadSimConfig(const std::string& ini_path) {
+  SimConfig c;
+  if (ini_path.empty()) return c;
+  const config::IniFile ini = config::IniFile::Load(ini_path);
+  c.rig = sim::RigOptions::FromIni(ini);
+  if (auto s = ini.OptionalSection("sim_record")) c.record = config::LoadOptions<sim::RecordOptions>(*s);
+  ini.ExpectAllConsumed();
+  return c;
+}
+
+sim::Pose2 ParsePoseArg(const std::string& text) {
+  std::vector<double> values;
+  if (auto error = config::ParseDoubleList(text, config::Range::Any(), values); error || values.size() != 3) {
+    throw UsageError("--pose " + config::QuoteValue(text) + ": expected x,y,yaw_deg (metres, degrees), e.g. 4.5,6,90");
+  }
+  return {values[0], values[1], values[2] * std::numbers::pi / 180.0};
+}
+
+}  // namespace evermap::app

@@ -1,0 +1,77 @@
+# The simulated office (architecture.md, `sim`): world and schedules,
+# Embree ray casting, sensors, robot and recording. Algorithm modules never
+# link it.
+
+# World layout, schedules and events (src/world/).
+set(EVERMAP_SIM_WORLD_SOURCES
+  src/world/box_builder.cpp
+  src/world/calendar.cpp
+  src/world/day_plan.cpp
+  src/world/drift.cpp
+  src/world/events.cpp
+  src/world/fixtures.cpp
+  src/world/layout_areas.cpp
+  src/world/layout_desks.cpp
+  src/world/layout_parts.cpp
+  src/world/layout_structure.cpp
+  src/world/object_registry.cpp
+  src/world/people.cpp
+  src/world/world.cpp
+  src/world/world_config.cpp
+  src/world/world_model.cpp
+)
+
+# Ray casting and procedural textures (src/render/).
+set(EVERMAP_SIM_RENDER_SOURCES
+  src/render/embree_scene.cpp
+  src/render/light_map.cpp
+  src/render/ray_cache.cpp
+  src/render/renderer.cpp
+  src/render/shading.cpp
+  src/render/textures.cpp
+  src/render/textures_objects.cpp
+  src/render/textures_surfaces.cpp
+)
+# Per-pixel shading is the hot loop of every simulated camera frame.
+set_source_files_properties(${EVERMAP_SIM_RENDER_SOURCES} PROPERTIES COMPILE_OPTIONS -O3)
+
+# Sensors, robot, recording (src/).
+set(EVERMAP_SIM_ROBOT_SOURCES
+  src/drive_recorder.cpp
+  src/environment.cpp
+  src/environment_sensors.cpp
+  src/footprint.cpp
+  src/nav_interface.cpp
+  src/observation_builder.cpp
+  src/odometry_noise.cpp
+  src/patrol_recorder.cpp
+  src/range_sensors.cpp
+  src/record_options.cpp
+  src/recorder.cpp
+  src/rig_options.cpp
+  src/robot.cpp
+  src/route_follower.cpp
+  src/world_export.cpp
+)
+
+evermap_add_module(sim
+  SOURCES
+    ${EVERMAP_SIM_WORLD_SOURCES}
+    ${EVERMAP_SIM_RENDER_SOURCES}
+    ${EVERMAP_SIM_ROBOT_SOURCES}
+  PUBLIC_DEPS
+    evermap::core
+    evermap::vision
+    Eigen3::Eigen
+    opencv_core
+    mrpt::nav
+  PRIVATE_DEPS
+    embree
+    opencv_imgproc
+    mrpt::config
+    mrpt::obs
+    mrpt::kinematics
+    mrpt::maps
+    mrpt::opengl
+    mrpt::img
+)

@@ -1,0 +1,42 @@
+// Lighting of the scene's surfaces, precomputed per box face on a grid and
+// bilinearly interpolated at hits, so the per-pixel cost does not grow with
+// the number of lamps.
+//
+// Lighting model (no shadow rays), at point p with face normal n:
+//   light = ambient + kSkyAmbient daylight
+//         + lamps * sum_i kLampGain |n . l_i| / (1 + (d_i / kLampRadius)^2)
+//         + daylight * kSunGain * max(0, n . s)
+// l_i: unit vector to lamp i at distance d_i; s: unit sun direction.
+// Grid: samples every <= kLightStep_m along each face axis (at least the 4
+// corners, at most kMaxSamplesPerAxis per axis).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "evermap/sim/scene.h"
+#include "render/box_geometry.h"
+
+namespace evermap::sim::render {
+
+// The lighting model above at one point (the exact, unsampled value).
+float LightAt(const Lighting& lighting, const Eigen::Vector3f& normal, const Eigen::Vector3f& p);
+
+class LightMap {
+ public:
+  LightMap(const std::vector<BoxFrame>& frames, const Lighting& lighting);
+
+  // Interpolated light on face `face` of box `box` at face coordinates c.
+  float At(std::uint32_t box, const FaceCoords& c) const;
+
+ private:
+  struct FaceGrid {
+    std::uint32_t offset = 0;  // into samples_
+    std::int32_t nu = 2, nv = 2;
+    float inv_step_u = 1.0f, inv_step_v = 1.0f;
+  };
+  std::vector<FaceGrid> grids_;  // 6 per box
+  std::vector<float> samples_;
+};
+
+}  // namespace evermap::sim::render

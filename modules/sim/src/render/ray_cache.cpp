@@ -1,0 +1,89 @@
+#include "render/ray_cache.h"
+
+#include <utility>
+
+namespace evermap::sim::render {
+namespace {
+
+bool SameCamera(const vision::EquirectCamera& a, const vision::EquirectCamera& b) { return a == b; }
+
+bool SameCamera(const PinholeCamera& a, const PinholeCamera& b) {
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx &&
+         a.cy == b.cy;
+}
+
+BearingTable Allocate(int width, int height) {
+  BearingTable t;
+  t.width = width;
+  t.height = height;
+  const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  t.x.resize(n);
+  t.y.resize(n);
+  t.z.resize(n);
+  return t;
+}
+
+void Set(BearingTable& t, int u, int v, const Eigen::Vector3d& b) {
+  const auto i = static_cast<std::size_t>(v) * static_cast<std::size_t>(t.width) + static_cast<std::size_t>(u);
+  t.x[i] = static_cast<float>(b.x());
+  t.y[i] = static_cast<float>(b.y());
+  t.z[i] = static_cast<float>(b.z());
+}
+
+// Finds or builds the table of `camera` in `entries` (most recent last).
+template <class Camera, class Entries, class Make>
+std::shared_ptr<const BearingTable> Lookup(std::mutex& mutex, Entries& entries, const Camera& camera,
+                                           std::size_t capacity, Make make) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& e : entries) {
+      if (SameCamera(e.camera, camera)) return e.table;
+    }
+  }
+  auto table = std::make_shared<const BearingTable>(make(camera));  // outside the lock
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& e : entries) {
+    if (SameCamera(e.camera, camera)) return e.table;  // another thread was faster
+  }
+  if (entries.size() >= capacity) entries.erase(entries.begin());
+  entries.push_back({camera, table});
+  return table;
+}
+
+}  // namespace
+
+BearingTable MakePanoramaBearings(const vision::EquirectCamera& camera) {
+  BearingTable t = Allocate(camera.width(), camera.height());
+  for (int v = 0; v < t.height; ++v) {
+    for (int u = 0; u < t.width; ++u) {
+      Set(t, u, v, camera.PixelToBearing({static_cast<double>(u), static_cast<double>(v)}));
+    }
+  }
+  return t;
+}
+
+BearingTable MakePinholeBearings(const PinholeCamera& camera) {
+  BearingTable t = Allocate(camera.width, camera.height);
+  for (int v = 0; v < t.height; ++v) {
+    for (int u = 0; u < t.width; ++u) {
+      const Eigen::Vector3d d(1.0, -(u - camera.cx) / camera.fx, -(v - camera.cy) / camera.fy);
+      Set(t, u, v, d.normalized());
+    }
+  }
+  return t;
+}
+
+const RayCache& SharedRayCache() {
+  static const RayCache cache;
+  return cache;
+}
+
+std::shared_ptr<const BearingTable> RayCache::Panorama(const vision::EquirectCamera& camera) const {
+  return Lookup(mutex_, panoramas_, camera, kCapacity, MakePanoramaBearings);
+}
+
+std::shared_ptr<const BearingTable> RayCache::Pinhole(const PinholeCamera& camera) const {
+  return Lookup(mutex_, pinholes_, camera, kCapacity, MakePinholeBearings);
+}
+
+}  // namespace evermap::sim::render

@@ -1,0 +1,136 @@
+// Renderer: glue between the Embree scene, the cached camera rays, and the
+// shader (see renderer.h for the contracts).
+#include "evermap/sim/renderer.h"
+
+#include <cmath>
+#include <limits>
+
+#include "render/embree_scene.h"
+#include "render/image_tracer.h"
+#include "render/ray_cache.h"
+#include "render/shading.h"
+
+namespace evermap::sim {
+
+using render::kNoPrim;
+
+struct Renderer::Impl {
+  explicit Impl(const Scene& scene) : embree(scene.boxes), shader(scene) {}
+  render::EmbreeScene embree;
+  render::Shader shader;
+  const render::RayCache& rays = render::SharedRayCache();
+};
+
+namespace {
+
+Eigen::Vector3f HitPoint(const Eigen::Vector3f& o, float t, const float* dir) {
+  return {o.x() + t * dir[0], o.y() + t * dir[1], o.z() + t * dir[2]};
+}
+
+}  // namespace
+
+Renderer::Renderer(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {}
+Renderer::~Renderer() = default;
+
+cv::Mat Renderer::RenderPanorama(const Eigen::Isometry3d& camera_pose,
+                                 const vision::EquirectCamera& camera) const {
+  const auto rays = impl_->rays.Panorama(camera);
+  cv::Mat out(camera.height(), camera.width(), CV_8UC3);
+  auto* bgr = out.ptr<std::uint8_t>();
+  const render::Shader& shader = impl_->shader;
+  const Eigen::Vector3f eye = camera_pose.translation().cast<float>();  // as TraceImage's ray origin
+  render::TraceImage(impl_->embree, *rays, camera_pose, std::numeric_limits<float>::infinity(),
+                     [&](std::size_t pixel, std::uint32_t prim, float t, const float* dir) {
+                       std::uint8_t* px = bgr + 3 * pixel;
+                       if (prim == kNoPrim) {
+                         px[0] = px[1] = px[2] = 0;
+                         return;
+                       }
+                       render::StoreBgr(shader.Shade(prim, HitPoint(eye, t, dir)), px);
+                     });
+  return out;
+}
+
+cv::Mat Renderer::RenderPanoramaIds(const Eigen::Isometry3d& camera_pose,
+                                    const vision::EquirectCamera& camera) const {
+  const auto rays = impl_->rays.Panorama(camera);
+  cv::Mat out(camera.height(), camera.width(), CV_32SC1);
+  auto* ids = out.ptr<std::int32_t>();
+  const render::Shader& shader = impl_->shader;
+  render::TraceImage(impl_->embree, *rays, camera_pose, std::numeric_limits<float>::infinity(),
+                     [&](std::size_t pixel, std::uint32_t prim, float, const float*) {
+                       ids[pixel] = prim == kNoPrim ? 0 : static_cast<std::int32_t>(shader.ObjectId(prim));
+                     });
+  return out;
+}
+
+RgbdFrame Renderer::RenderRgbd(const Eigen::Isometry3d& camera_pose, const PinholeCamera& camera,
+                               double max_range_m) const {
+  const auto rays = impl_->rays.Pinhole(camera);
+  RgbdFrame frame;
+  frame.colour.create(camera.height, camera.width, CV_8UC3);
+  frame.depth.create(camera.height, camera.width, CV_32FC1);
+  auto* bgr = frame.colour.ptr<std::uint8_t>();
+  auto* depth = frame.depth.ptr<float>();
+  const auto max_depth = static_cast<float>(max_range_m);
+  const render::Shader& shader = impl_->shader;
+  const render::BearingTable& table = *rays;
+  const Eigen::Vector3f eye = camera_pose.translation().cast<float>();
+  // The colour camera sees beyond the depth sensor's range, so rays are not
+  // cut at max_range_m; only the depth is.
+  render::TraceImage(impl_->embree, table, camera_pose, std::numeric_limits<float>::infinity(),
+                     [&](std::size_t pixel, std::uint32_t prim, float t, const float* dir) {
+                       std::uint8_t* px = bgr + 3 * pixel;
+                       if (prim == kNoPrim) {
+                         px[0] = px[1] = px[2] = 0;
+                         depth[pixel] = 0.0f;
+                         return;
+                       }
+                       render::StoreBgr(shader.Shade(prim, HitPoint(eye, t, dir)), px);
+                       const float d = t * table.x[pixel];  // along the optical axis
+                       depth[pixel] = d <= max_depth ? d : 0.0f;
+                     });
+  return frame;
+}
+
+std::vector<RayHit> Renderer::Cast(const std::vector<Ray>& rays, double max_range_m) const {
+  std::vector<RayHit> out(rays.size());
+  const auto t_far = static_cast<float>(max_range_m);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  RTCRayHit16 packet;
+  int valid[16];
+  for (std::size_t start = 0; start < rays.size(); start += 16) {
+    for (std::size_t k = 0; k < 16; ++k) {
+      const std::size_t i = start + k;
+      const bool in_range = i < rays.size() && rays[i].direction.squaredNorm() > 0.0;
+      valid[k] = in_range ? -1 : 0;
+      const Eigen::Vector3d o = in_range ? rays[i].origin : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d d = in_range ? rays[i].direction.normalized() : Eigen::Vector3d::UnitX();
+      packet.ray.org_x[k] = static_cast<float>(o.x());
+      packet.ray.org_y[k] = static_cast<float>(o.y());
+      packet.ray.org_z[k] = static_cast<float>(o.z());
+      packet.ray.dir_x[k] = static_cast<float>(d.x());
+      packet.ray.dir_y[k] = static_cast<float>(d.y());
+      packet.ray.dir_z[k] = static_cast<float>(d.z());
+      packet.ray.tnear[k] = 0.0f;
+      packet.ray.tfar[k] = t_far;
+      packet.ray.time[k] = 0.0f;
+      packet.ray.mask[k] = 0xFFFFFFFFU;
+      packet.ray.id[k] = static_cast<unsigned>(k);
+      packet.ray.flags[k] = 0;
+    }
+    impl_->embree.Intersect16(valid, packet, /*coherent=*/false);
+    for (std::size_t k = 0; k < 16 && start + k < rays.size(); ++k) {
+      RayHit& hit = out[start + k];
+      if (!valid[k] || packet.hit.primID[k] == kNoPrim) {
+        hit = RayHit{kInf, 0};
+        continue;
+      }
+      hit.range = packet.ray.tfar[k];
+      hit.object_id = impl_->shader.ObjectId(packet.hit.primID[k]);
+    }
+  }
+  return out;
+}
+
+}  // namespace evermap::sim

@@ -1,0 +1,173 @@
+// Objects with crisp, feature-rich patterns: books, posters, windows,
+// screens, plants, parcels.
+#include <cmath>
+
+#include "render/texture_patterns.h"
+
+namespace evermap::sim::render::patterns {
+namespace {
+
+bool IsSide(const FaceCoords& c) { return c.face != kFaceTop && c.face != kFaceBottom; }
+bool IsLargeSide(const FaceCoords& c) { return IsSide(c) && c.width > 0.15f && c.height > 0.1f; }
+
+// Boundary i of a row of books: nominal 4.5 cm spacing, jittered by +-1.5 cm.
+float BookBoundary(std::uint32_t seed, std::int32_t level, std::int32_t i) {
+  return 0.045f * static_cast<float>(i) + 0.03f * (Unit(Hash(seed, level, i)) - 0.5f);
+}
+
+}  // namespace
+
+// Books: shelf levels of 38 cm, each a 2.5 cm board (the albedo, wood) then
+// a row of spines 1.5..7.5 cm wide, 20..32 cm tall, palette colours with a
+// dark or light title bar; gaps and the space above are the dark shelf back.
+Rgb Books(const Material& m, const FaceCoords& c) {
+  if (!IsLargeSide(c)) return m.albedo;
+  constexpr float level_h = 0.38f, board = 0.025f;
+  const std::int32_t level = FloorInt(c.v * (1.0f / level_h));
+  const float lv = c.v - static_cast<float>(level) * level_h;
+  if (lv < board || c.u < 0.02f || c.u > c.width - 0.02f) return m.albedo;
+  std::int32_t i = FloorInt(c.u * (1.0f / 0.045f));
+  if (c.u < BookBoundary(m.seed, level, i)) --i;
+  else if (c.u >= BookBoundary(m.seed, level, i + 1)) ++i;
+  const std::uint32_t h = Hash(m.seed ^ 0xb00cU, level, i);
+  const float book_h = 0.2f + 0.12f * Unit2(h);
+  const float y = lv - board;
+  if (Unit(h) < 0.07f || y > book_h) return Rgb(0.03f, 0.025f, 0.02f);
+  const Rgb spine = PaletteColour(Mix32(h)) * (0.65f + 0.35f * Unit(Mix32(h + 9U)));
+  const std::uint32_t ht = Mix32(h + 3U);
+  const float bar0 = book_h * (0.55f + 0.2f * Unit(ht));
+  if (y > bar0 && y < bar0 + 0.035f) {
+    return (ht & 1U) ? Rgb(0.02f, 0.02f, 0.02f) : Rgb(0.85f, 0.8f, 0.6f);
+  }
+  if (((ht >> 1) & 3U) == 0 && y > 0.03f && y < 0.045f) return Rgb(0.8f, 0.7f, 0.2f);
+  return spine;
+}
+
+// Posters: a seed-dependent background and a grid of cells (pattern_scale_m,
+// >= 8 cm), each empty or holding a filled rectangle, circle, triangle, a
+// block of text strokes or a cross glyph in a contrasting palette colour,
+// inside a 2 cm white margin.
+Rgb Poster(const Material& m, const FaceCoords& c) {
+  if (!IsLargeSide(c)) return m.albedo;
+  const float margin = 0.02f;
+  if (c.u < margin || c.v < margin || c.u > c.width - margin || c.v > c.height - margin) {
+    return {0.85f, 0.85f, 0.82f};
+  }
+  const std::uint32_t seed = Mix32(m.seed + 0x9057e2U);
+  const Rgb background = (Unit(seed) < 0.5f) ? m.albedo : PaletteColour(seed) * 0.4f + Rgb(0.5f, 0.5f, 0.5f);
+  const float cell = std::max(0.08f, m.pattern_scale_m);
+  const std::int32_t iu = FloorInt(c.u / cell), iv = FloorInt(c.v / cell);
+  const float lu = c.u / cell - static_cast<float>(iu), lv = c.v / cell - static_cast<float>(iv);
+  const std::uint32_t h = Hash(seed, iu, iv);
+  const Rgb ink = PaletteColour(Mix32(h)) * 0.9f;
+  const float du = lu - 0.5f, dv = lv - 0.5f;
+  const float size = 0.3f + 0.15f * Unit2(h);  // half-size in cell units
+  switch (h % 6U) {
+    case 0: return background;
+    case 1:
+      return (std::fabs(du) < size && std::fabs(dv) < size * (0.6f + 0.4f * Unit(h))) ? ink : background;
+    case 2: return (du * du + dv * dv < size * size) ? ink : background;
+    case 3:  // upright triangle
+      return (dv > -size && dv < size && std::fabs(du) < 0.5f * (size - dv)) ? ink : background;
+    case 4: {  // text: three lines of words
+      const float row = lv * 3.0f;
+      const float in_row = row - Floor(row);
+      if (in_row < 0.35f || in_row > 0.7f) return background;
+      const std::int32_t word = FloorInt(lu * 3.0f);
+      const std::uint32_t hw = Hash(h, FloorInt(row), word);
+      const float wl = lu * 3.0f - static_cast<float>(word);
+      return (Unit(hw) < 0.75f && wl < 0.8f) ? Rgb(0.03f, 0.03f, 0.03f) : background;
+    }
+    default:  // cross / plus glyph
+      return ((std::fabs(du) < 0.1f && std::fabs(dv) < size) || (std::fabs(dv) < 0.1f && std::fabs(du) < size))
+                 ? ink : background;
+  }
+}
+
+// Windows: a frame (the albedo) 6 cm wide around panes of ~0.7 x 0.8 m;
+// panes are flagged emissive. Thin faces are frame.
+SurfaceSample Window(const Material& m, const FaceCoords& c) {
+  SurfaceSample s;
+  s.albedo = m.albedo;
+  if (!IsLargeSide(c)) return s;
+  const float frame = 0.06f;
+  const float cols = std::max(1.0f, std::round(c.width * (1.0f / 0.7f)));
+  const float rows = std::max(1.0f, std::round(c.height * (1.0f / 0.8f)));
+  const float pw = c.width / cols, ph = c.height / rows;
+  const float lu = c.u - Floor(c.u / pw) * pw, lv = c.v - Floor(c.v / ph) * ph;
+  const float half = 0.5f * frame;
+  s.window_pane = lu > half && lu < pw - half && lv > half && lv < ph - half &&
+                  c.u > frame && c.u < c.width - frame && c.v > frame && c.v < c.height - frame;
+  return s;
+}
+
+// Screens: black 1.5 cm bezel, a desktop colour and up to two application
+// windows with title bars and text lines; other faces are dark plastic.
+Rgb Screen(const Material& m, const FaceCoords& c) {
+  const Rgb plastic(0.03f, 0.03f, 0.035f);
+  if (!IsLargeSide(c)) return plastic;
+  const float bezel = 0.015f;
+  if (c.u < bezel || c.v < bezel || c.u > c.width - bezel || c.v > c.height - bezel) return plastic;
+  const float x = (c.u - bezel) / (c.width - 2 * bezel), y = (c.v - bezel) / (c.height - 2 * bezel);
+  Rgb out = m.albedo * 0.6f + Rgb(0.02f, 0.05f, 0.15f);
+  for (std::int32_t w = 0; w < 2; ++w) {
+    const std::uint32_t h = Hash(m.seed, w);
+    const float x0 = 0.05f + 0.35f * Unit(h), y0 = 0.1f + 0.3f * Unit2(h);
+    const float x1 = x0 + 0.35f + 0.2f * Unit(Mix32(h)), y1 = y0 + 0.4f + 0.15f * Unit2(Mix32(h));
+    if (!InRect(x, y, x0, y0, x1, y1)) continue;
+    if (y > y1 - 0.1f) return PaletteColour(h) * 0.8f;  // title bar
+    const float row = (y1 - 0.1f - y) * c.height * (1.0f / 0.02f);
+    out = Rgb(0.8f, 0.8f, 0.78f);
+    if (row - Floor(row) < 0.5f && x > x0 + 0.05f && x < x1 - 0.05f - 0.2f * Unit(Hash(h, FloorInt(row)))) {
+      out = Rgb(0.1f, 0.1f, 0.12f);
+    }
+  }
+  return out;
+}
+
+// Foliage: one leaf (rotated ellipse) per 6 cm cell, tested over the 3 x 3
+// neighbourhood so leaves overlap; dark green gaps between them.
+Rgb Foliage(const Material& m, const FaceCoords& c) {
+  const float cell = 0.06f;
+  const std::int32_t iu = FloorInt(c.u / cell), iv = FloorInt(c.v / cell);
+  Rgb out(0.02f, 0.05f, 0.015f);
+  std::uint32_t best = 0;
+  for (std::int32_t a = -1; a <= 1; ++a) {
+    for (std::int32_t b = -1; b <= 1; ++b) {
+      const std::uint32_t h = Hash(m.seed, iu + a, iv + b);
+      const float cu = (static_cast<float>(iu + a) + Unit(h)) * cell;
+      const float cv = (static_cast<float>(iv + b) + Unit2(h)) * cell;
+      const std::uint32_t hd = Mix32(h);  // leaf direction: a hashed unit vector
+      const float dx = Unit(hd) - 0.5f, dy = Unit2(hd) - 0.5f;
+      const float inv = 1.0f / std::sqrt(dx * dx + dy * dy + 1e-6f);
+      const float ca = dx * inv, sa = dy * inv;
+      const float du = c.u - cu, dv = c.v - cv;
+      const float pu = ca * du + sa * dv, pv = -sa * du + ca * dv;
+      if (InEllipse(pu, pv, 0.045f, 0.018f) && h > best) {
+        best = h;
+        out = m.albedo * (0.55f + 0.6f * Unit(Mix32(h + 1U)));
+      }
+    }
+  }
+  return out;
+}
+
+// Cardboard: mottled brown, a 5 cm band of pale tape across the middle of
+// each face, and on some side faces a white label with black lines.
+Rgb Cardboard(const Material& m, const FaceCoords& c) {
+  Rgb a = m.albedo * (0.9f + 0.12f * ValueNoise(m.seed, c.u * (1.0f / 0.25f), c.v * (1.0f / 0.25f)));
+  const float tape_axis = IsSide(c) ? c.v - 0.5f * c.height : c.u - 0.5f * c.width;
+  if (std::fabs(tape_axis) < 0.025f) return Rgb(0.72f, 0.68f, 0.55f);
+  const std::uint32_t h = Hash(m.seed, c.face);
+  if (IsSide(c) && Unit(h) < 0.6f && c.width > 0.2f && c.height > 0.15f) {
+    const float u0 = c.width - 0.14f, v0 = 0.03f;
+    if (InRect(c.u, c.v, u0, v0, u0 + 0.11f, v0 + 0.08f)) {
+      const float line = (c.v - v0 - 0.01f) * (1.0f / 0.02f);
+      const bool ink = line > 0.0f && line < 3.0f && line - Floor(line) < 0.5f && c.u < u0 + 0.09f;
+      return ink ? Rgb(0.02f, 0.02f, 0.02f) : Rgb(0.9f, 0.9f, 0.88f);
+    }
+  }
+  return a;
+}
+
+}  // namespace evermap::sim::render::patterns

@@ -1,0 +1,23 @@
+# World layout, schedules, events, world-file errors.
+evermap_add_test(sim_world
+  SOURCES
+    test_world.cpp
+    test_world_layout.cpp
+  DEPS evermap::sim evermap::test_support
+  LABELS sim)
+
+# Ray casting geometry, textures, determinism.
+evermap_add_test(sim_render
+  SOURCES
+    test_renderer.cpp
+  DEPS evermap::sim evermap::test_support opencv_imgproc opencv_features2d
+  LABELS sim)
+
+# Robot, odometry noise, range sensors, recording, navigation interface.
+evermap_add_test(sim_robot
+  SOURCES
+    test_robot.cpp
+    test_sensors.cpp
+    test_recorder.cpp
+  DEPS evermap::sim evermap::io evermap::test_support mrpt::obs mrpt::maps mrpt::io mrpt::serialization
+  LABELS sim)
