@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Sets up what is missing, builds evermap, and runs the current main jobs on
-# the shipped data: `evermap rawlog info` on every rawlog in rawlogs/, and a
+# the shipped data: `evermap rawlog info` on every rawlog in rawlogs/; a
 # FreMEn model of the real office door (train on a week, predict the next two
-# days), with text on the terminal and JSON reports and the model in out/demo/.
+# days); the simulated office (floor plan, 3D scene, panoramas on a Tuesday
+# morning and a Tuesday night, a short patrol rawlog); and relative pose
+# between two rendered panoramas. Text on the terminal; JSON reports, models,
+# PNGs, the .3Dscene and the rawlog in out/demo/.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
@@ -37,6 +40,27 @@ echo
   --sample-period 1 --kind uniform --orders 0-4
 "$evermap" spectral eval --quiet --json --train "$door/week.txt" --test "$door/day8.txt" \
   --test "$door/day9.txt" --sample-period 1 --kind uniform --orders 0-4 >"$out/door_eval.json"
+echo
+"$evermap" sim world --world "$EVERMAP_ROOT/ini/worlds/office.ini" --at 2026-11-03T10:00 \
+  --export "$out/office.3Dscene" --plan "$out/office_plan.png"
+"$evermap" sim events --world "$EVERMAP_ROOT/ini/worlds/office.ini" --from 2026-11-03T09:00 \
+  --to 2026-11-03T10:00 | tail -n 6
+for at in 2026-11-03T10:00 2026-11-03T22:00; do
+  "$evermap" sim render --world "$EVERMAP_ROOT/ini/worlds/office.ini" --at "$at" --pose 6.5,4.5,0 \
+    -o "$out/pano_${at//:/}.png" --rgbd "$out/rgbd_${at//:/}.png"
+done
+"$evermap" sim render --world "$EVERMAP_ROOT/ini/worlds/office.ini" --at 2026-11-04T15:00 \
+  --pose 7.3,4.7,35 -o "$out/pano_moved.png"
+echo
+# Relative pose between the Tuesday-morning view and one 0.83 m away, 35 deg
+# to the left, a day later (truth: yaw +35 deg).
+"$evermap" vision match "$out/pano_2026-11-03T1000.png" "$out/pano_moved.png" \
+  --ini "$EVERMAP_ROOT/ini/vision.ini"
+echo
+patrol_ini="$out/patrol_sample.ini"
+printf '[sim_record]\npatrol_period_min = 240\n' >"$patrol_ini"
+"$evermap" sim record --world "$EVERMAP_ROOT/ini/worlds/office.ini" --scenario patrol \
+  --start 2026-11-03T00:00 --ini "$patrol_ini" -o "$out/patrol_sample.rawlog"
 echo
 log "demo done: outputs in $out/"
 ls -1 "$out"

@@ -142,8 +142,9 @@ TEST(ShippedIni, SpectralDefaultsMatchTheCode) {
 TEST(ShippedIni, VisionDefaultsMatchTheCode) {
   const auto ini =
       config::IniFile::Load((evermap::testing::SourceDir() / "ini/vision.ini").string());
-  EXPECT_EQ(vision::EquirectCamera::FromConfig(ini.Section("vision_camera")),
-            vision::EquirectCamera::SquarePixels(1024, 320));
+  // The camera is the simulator's panorama, as ini/sim.ini and the code's PanoramaOptions.
+  const sim::PanoramaOptions pano;
+  EXPECT_EQ(vision::EquirectCamera::FromConfig(ini.Section("vision_camera")), pano.Camera());
   const auto f = config::LoadOptions<vision::FeatureOptions>(ini.Section("vision_features"));
   const vision::FeatureOptions fd;
   EXPECT_EQ(f.detector, fd.detector);

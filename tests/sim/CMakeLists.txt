@@ -21,3 +21,9 @@ evermap_add_test(sim_robot
     test_recorder.cpp
   DEPS evermap::sim evermap::io evermap::test_support mrpt::obs mrpt::maps mrpt::io mrpt::serialization
   LABELS sim)
+
+# Vision on rendered views with known poses (issue 5).
+evermap_add_test(sim_vision
+  SOURCES test_rendered_views.cpp
+  DEPS evermap::sim evermap::vision evermap::test_support opencv_core opencv_imgproc
+  LABELS sim vision)
