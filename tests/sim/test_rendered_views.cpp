@@ -14,21 +14,20 @@
 // so it is not repeated here.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iomanip>
 #include <iostream>
 #include <numbers>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <opencv2/core.hpp>
 
 #include "evermap/core/time.h"
 #include "evermap/sim/environment.h"
@@ -122,7 +121,8 @@ class RenderedViews : public ::testing::Test {
   }
 
   // Whether the camera centres at a and b see each other (no wall between).
-  static bool LineOfSight(const Snapshot& snap, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  static bool LineOfSight(const Snapshot& snap, const Eigen::Vector2d& a,
+                          const Eigen::Vector2d& b) {
     const double d = (b - a).norm();
     if (d < 1e-6) return true;
     Ray ray;
@@ -174,7 +174,7 @@ TEST_F(RenderedViews, PureRotationYawIsQueryMinusReference) {
 // day (or a week and a day) later: median |yaw error| <= 1 deg, 95th
 // percentile <= 3 deg, an estimate for >= 90 % of the pairs.
 TEST_F(RenderedViews, YawErrorAcrossBaselinesAndTimes) {
-  const Snapshot snap_a(ParseIsoUtc("2026-11-03T10:00"));  // Tuesday
+  const Snapshot snap_a(ParseIsoUtc("2026-11-03T10:00"));   // Tuesday
   const Snapshot snap_b1(ParseIsoUtc("2026-11-04T15:00"));  // Wednesday
   const Snapshot snap_b2(ParseIsoUtc("2026-11-12T11:30"));  // Thursday, a week later
   const std::vector<Eigen::Vector2d> anchors = Anchors();
@@ -220,9 +220,9 @@ TEST_F(RenderedViews, YawErrorAcrossBaselinesAndTimes) {
     const double err = RadToDeg(WrapToPi(*p.yaw_rad - truth));
     abs_errors_deg.push_back(std::abs(err));
     if (std::abs(err) > 3.0) {
-      failures << "  pair " << i << ": yaw error " << err << " deg (" << vision::PoseStatusName(p.status)
-               << "), baseline " << dist << " m, rel yaw " << RadToDeg(truth) << " deg, inliers "
-               << p.inliers << " of " << p.matches << "\n";
+      failures << "  pair " << i << ": yaw error " << err << " deg ("
+               << vision::PoseStatusName(p.status) << "), baseline " << dist << " m, rel yaw "
+               << RadToDeg(truth) << " deg, inliers " << p.inliers << " of " << p.matches << "\n";
     }
   }
   ASSERT_GE(attempted, kPairs * 9 / 10) << "could not place B in free space";
@@ -234,6 +234,8 @@ TEST_F(RenderedViews, YawErrorAcrossBaselinesAndTimes) {
             << rotation_only << "), median |yaw error| " << median << " deg, p95 " << p95
             << " deg, max " << Percentile(abs_errors_deg, 1.0) << " deg\n"
             << failures.str();
+  std::cout.unsetf(std::ios_base::floatfield);
+  std::cout << std::setprecision(6);
   RecordProperty("pairs", attempted);
   RecordProperty("estimate_rate", std::to_string(rate));
   RecordProperty("median_abs_yaw_error_deg", std::to_string(median));
