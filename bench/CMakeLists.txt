@@ -5,3 +5,5 @@ evermap_add_benchmark(spectral_uniform SOURCES bench_spectral_uniform.cpp DEPS e
 evermap_add_benchmark(spectral_nonuniform SOURCES bench_spectral_nonuniform.cpp DEPS evermap::spectral)
 evermap_add_benchmark(vision SOURCES bench_vision.cpp DEPS evermap::vision opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d)
 evermap_add_benchmark(sim SOURCES bench_sim.cpp DEPS evermap::sim)
+evermap_add_benchmark(sim_office SOURCES bench_sim_office.cpp DEPS evermap::sim)
+target_compile_definitions(bench_sim_office PRIVATE EVERMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

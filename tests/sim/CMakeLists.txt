@@ -19,7 +19,9 @@ evermap_add_test(sim_robot
     test_robot.cpp
     test_sensors.cpp
     test_recorder.cpp
+    test_mrpt_navigator.cpp
   DEPS evermap::sim evermap::io evermap::test_support mrpt::obs mrpt::maps mrpt::io mrpt::serialization
+    mrpt::nav mrpt::config
   LABELS sim)
 
 # Vision on rendered views with known poses (issue 5).

@@ -12,12 +12,24 @@ namespace evermap::sim {
 
 SimNavInterface::SimNavInterface(SimRobot& robot, Environment& environment, const RigOptions& rig, Ticks start,
                                  std::uint64_t seed)
-    : robot_(robot), environment_(environment), rig_(rig), start_(start), rng_(seed) {}
+    : robot_(robot),
+      environment_(environment),
+      rig_(rig),
+      start_(start),
+      rng_(seed),
+      previous_clock_(mrpt::Clock::getActiveClock()) {
+  // Set the time before switching, as MRPT recommends.
+  mrpt::Clock::setSimulatedTime(detail::ToTimePoint(now()));
+  mrpt::Clock::setActiveClock(mrpt::Clock::Source::Simulated);
+}
+
+SimNavInterface::~SimNavInterface() { mrpt::Clock::setActiveClock(previous_clock_); }
 
 Ticks SimNavInterface::now() const { return start_ + SecondsToTicks(robot_.time_s()); }
 
 std::optional<Collision> SimNavInterface::Step() {
   auto collision = robot_.Step(environment_.ObstaclesAt(now()));
+  mrpt::Clock::setSimulatedTime(detail::ToTimePoint(now()));
   if (collision) collisions_.push_back(*collision);
   return collision;
 }

@@ -10,6 +10,8 @@ namespace evermap::sim {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+// Hits below this height are on the floor.
+constexpr double kFloorEchoHeight_m = 0.01;
 
 Eigen::Vector3d ToWorld(const Pose2& pose, const Eigen::Vector3d& body) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
@@ -58,7 +60,16 @@ std::vector<double> SenseSonar(const Renderer& renderer, const Pose2& pose, cons
   std::vector<double> ranges(ring.size(), options.max_range_m);
   for (size_t k = 0; k < ring.size(); ++k) {
     double shortest = std::numeric_limits<double>::infinity();
-    for (int r = 0; r < n * n; ++r) shortest = std::min(shortest, hits[k * n * n + r].range);
+    for (int r = 0; r < n * n; ++r) {
+      // Ultrasound reflects specularly: the floor, met at grazing incidence
+      // by the lower part of the cone, sends no echo back.
+      const Ray& ray = rays[k * n * n + r];
+      const double range = hits[k * n * n + r].range;
+      if (std::isfinite(range) && ray.origin.z() + range * ray.direction.normalized().z() < kFloorEchoHeight_m) {
+        continue;
+      }
+      shortest = std::min(shortest, range);
+    }
     if (std::isfinite(shortest)) {
       const double sigma = options.noise_std_m + options.noise_std_fraction * shortest;
       ranges[k] = std::clamp(shortest + sigma * normal(rng), 0.0, options.max_range_m);

@@ -1,7 +1,11 @@
 // The simulated robot behind MRPT's robot interface, so MRPT's navigators
 // (and evermap's) drive it exactly as they would drive a real robot through
-// mrpt::nav::CRobot2NavInterface. Time is MRPT's simulated clock: the
-// caller alternates navigator steps with Step().
+// mrpt::nav::CRobot2NavInterface. Time is MRPT's simulated clock: while the
+// interface exists, mrpt::Clock runs in its Simulated mode and Step()
+// advances it with the robot, so every mrpt::Clock::now() inside MRPT's
+// navigators reads simulated time (the previous clock source is restored on
+// destruction; the clock is process-wide, so keep one interface at a time).
+// The caller alternates navigator steps with Step().
 //
 // What the interface reports is what a robot without external localisation
 // knows: the pose is the (noisy) odometry, obstacles come from the sonar
@@ -27,6 +31,9 @@ class SimNavInterface : public mrpt::nav::CRobot2NavInterface {
   // outlive the interface.
   SimNavInterface(SimRobot& robot, Environment& environment, const RigOptions& rig, Ticks start,
                   std::uint64_t seed);
+  ~SimNavInterface() override;
+  SimNavInterface(const SimNavInterface&) = delete;
+  SimNavInterface& operator=(const SimNavInterface&) = delete;
 
   // Advances the robot one simulation step; a collision stops it and is
   // recorded (returned and kept in collisions()).
@@ -55,6 +62,7 @@ class SimNavInterface : public mrpt::nav::CRobot2NavInterface {
   std::mt19937_64 rng_;
   double navigation_start_s_ = 0.0;
   std::vector<Collision> collisions_;
+  mrpt::Clock::Source previous_clock_;
 };
 
 }  // namespace evermap::sim

@@ -29,7 +29,8 @@ std::vector<SonarMount> SonarRing(const SonarOptions& options);
 
 // One noisy range per sonar of the ring, for the robot at `pose`. The beam
 // is sampled by cone_rays x cone_rays rays across its cone; the shortest
-// echo wins, like the first echo of an ultrasound pulse.
+// echo wins, like the first echo of an ultrasound pulse. The floor gives no
+// echo (ultrasound reflects specularly off it at grazing incidence).
 std::vector<double> SenseSonar(const Renderer& renderer, const Pose2& pose, const SonarOptions& options,
                                std::mt19937_64& rng);
 
