@@ -21,6 +21,7 @@
 
 #include "evermap/vision/features.h"
 #include "evermap/vision/matching.h"
+#include "evermap/vision/view_shortlist.h"
 #include "evermap/vision/relative_pose.h"
 #include "evermap/vision/yaw_histogram.h"
 
@@ -172,6 +173,20 @@ void BM_MatchAgainst1000Views(benchmark::State& state) {
       benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_MatchAgainst1000Views)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// The same through the two-pass shortlist (128 probe rows, 32 views in full).
+void BM_MatchAgainst1000ViewsShortlist(benchmark::State& state) {
+  const DescriptorMatrix query = Views().a.descriptors();
+  std::vector<DescriptorMatrix> stored;
+  for (uint32_t k = 0; k < 1000; ++k) stored.push_back(RandomBinary(static_cast<size_t>(state.range(0)), k));
+  std::vector<const DescriptorMatrix*> ptrs;
+  for (const auto& s : stored) ptrs.push_back(&s);
+  for (auto _ : state) {
+    auto r = MatchAgainstViewsShortlisted(query, ptrs, MatchOptions{}, ShortlistOptions{});
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_MatchAgainst1000ViewsShortlist)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 // 500 bearing pairs: points 2-10 m away, B at 1 m and 40 deg of yaw from A,
 // 0.05 deg of noise, 40 % of the query bearings replaced by random ones.

@@ -16,6 +16,7 @@ evermap_add_module(vision
     src/relative_pose.cpp
     src/relative_pose_options.cpp
     src/spherical_view.cpp
+    src/view_shortlist.cpp
     src/view_io.cpp
     src/yaw_histogram.cpp
   PUBLIC_DEPS

@@ -19,6 +19,7 @@
 #include "evermap/vision/features.h"
 #include "evermap/vision/matching.h"
 #include "evermap/vision/relative_pose.h"
+#include "evermap/vision/view_shortlist.h"
 #include "evermap/vision/yaw_histogram.h"
 #include "test_files.h"
 
@@ -52,6 +53,8 @@ const std::map<std::string, Loader>& Owners() {
       {"sim_sonar", [](const config::IniSection& s) { config::LoadOptions<sim::SonarOptions>(s); }},
       {"sim_laser", [](const config::IniSection& s) { config::LoadOptions<sim::LaserOptions>(s); }},
       {"sim_record", [](const config::IniSection& s) { config::LoadOptions<sim::RecordOptions>(s); }},
+      {"vision_shortlist",
+       [](const config::IniSection& s) { config::LoadOptions<vision::ShortlistOptions>(s); }},
       {"vision_relative_pose",
        [](const config::IniSection& s) { config::LoadOptions<vision::RelativePoseOptions>(s); }},
   };
@@ -172,6 +175,9 @@ TEST(ShippedIni, VisionDefaultsMatchTheCode) {
   EXPECT_EQ(y.min_peak_ratio, yd.min_peak_ratio);
   EXPECT_NEAR(y.inlier_tolerance_rad, yd.inlier_tolerance_rad, 1e-4);
   EXPECT_EQ(y.refine_iterations, yd.refine_iterations);
+  const auto sl = config::LoadOptions<vision::ShortlistOptions>(ini.Section("vision_shortlist"));
+  EXPECT_EQ(sl.probe_features, vision::ShortlistOptions{}.probe_features);
+  EXPECT_EQ(sl.shortlist_size, vision::ShortlistOptions{}.shortlist_size);
   const auto p = config::LoadOptions<vision::RelativePoseOptions>(ini.Section("vision_relative_pose"));
   const vision::RelativePoseOptions pd;
   EXPECT_EQ(p.model, pd.model);
