@@ -21,14 +21,16 @@ namespace {
 using opengv::sac_problems::relative_pose::CentralRelativePoseSacProblem;
 using opengv::sac_problems::relative_pose::RotationOnlySacProblem;
 
+// The adapter holds references to the bearing vectors, so they live beside
+// it. It is a plain member, not heap-allocated: OpenGV's classes carry
+// Eigen's aligned operator new/delete as compiled into libopengv (C++11),
+// which a C++17 translation unit does not use for `new`, so a heap
+// adapter would be allocated and freed by different allocators.
 struct Adapter {
+  explicit Adapter(const Correspondences& c)
+      : a(c.a.begin(), c.a.end()), b(c.b.begin(), c.b.end()), adapter(a, b) {}
   opengv::bearingVectors_t a, b;
-  std::unique_ptr<opengv::relative_pose::CentralRelativeAdapter> adapter;
-  explicit Adapter(const Correspondences& c) {
-    a.assign(c.a.begin(), c.a.end());
-    b.assign(c.b.begin(), c.b.end());
-    adapter = std::make_unique<opengv::relative_pose::CentralRelativeAdapter>(a, b);
-  }
+  opengv::relative_pose::CentralRelativeAdapter adapter;
 };
 
 // OpenGV seeds its generator from the clock (or a constant); reseed it from
@@ -144,7 +146,7 @@ ModelFit FitGeneralPose(const Correspondences& c, const RelativePoseOptions& o, 
   if (c.size() < static_cast<size_t>(SampleSize(o.general_solver))) return fit;
   Adapter data(c);
   auto problem = std::make_shared<CentralRelativePoseSacProblem>(
-      *data.adapter, Algorithm(o.general_solver), /*randomSeed=*/false);
+      data.adapter, Algorithm(o.general_solver), /*randomSeed=*/false);
   Reseed(*problem, rng);
   opengv::sac::Ransac<CentralRelativePoseSacProblem> ransac;
   ransac.sac_model_ = problem;
@@ -189,7 +191,7 @@ ModelFit FitGeneralRotation(const Correspondences& c, const RelativePoseOptions&
   ModelFit fit;
   if (c.size() < 2) return fit;
   Adapter data(c);
-  auto problem = std::make_shared<RotationOnlySacProblem>(*data.adapter, /*randomSeed=*/false);
+  auto problem = std::make_shared<RotationOnlySacProblem>(data.adapter, /*randomSeed=*/false);
   Reseed(*problem, rng);
   opengv::sac::Ransac<RotationOnlySacProblem> ransac;
   ransac.sac_model_ = problem;
@@ -203,7 +205,7 @@ ModelFit FitGeneralRotation(const Correspondences& c, const RelativePoseOptions&
   std::vector<uint32_t> inliers = RotationInliers(c, rotation, o.inlier_threshold_rad);
   for (int round = 0; o.refine && round < 10 && inliers.size() >= 2; ++round) {
     const std::vector<int> indices(inliers.begin(), inliers.end());
-    const opengv::rotation_t refined = opengv::relative_pose::rotationOnly(*data.adapter, indices);
+    const opengv::rotation_t refined = opengv::relative_pose::rotationOnly(data.adapter, indices);
     if (!refined.allFinite()) break;
     std::vector<uint32_t> again = RotationInliers(c, refined, o.inlier_threshold_rad);
     if (again.size() < 0.9 * inliers.size()) break;

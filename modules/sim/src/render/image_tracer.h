@@ -23,8 +23,8 @@ void TraceImage(const EmbreeScene& scene, const BearingTable& rays, const Eigen:
                 float t_far, OnHit&& on_hit) {
   const Eigen::Matrix3f r = pose.rotation().cast<float>();
   const Eigen::Vector3f o = pose.translation().cast<float>();
-  RTCRayHit16 packet;
-  int valid[16];
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[16];  // rtcIntersect16 needs a 64-byte aligned mask
   std::size_t pixel[16];
   const auto w = static_cast<std::size_t>(rays.width);
   for (int v0 = 0; v0 < rays.height; v0 += 4) {

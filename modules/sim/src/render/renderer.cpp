@@ -97,8 +97,8 @@ std::vector<RayHit> Renderer::Cast(const std::vector<Ray>& rays, double max_rang
   std::vector<RayHit> out(rays.size());
   const auto t_far = static_cast<float>(max_range_m);
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  RTCRayHit16 packet;
-  int valid[16];
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[16];  // rtcIntersect16 needs a 64-byte aligned mask
   for (std::size_t start = 0; start < rays.size(); start += 16) {
     for (std::size_t k = 0; k < 16; ++k) {
       const std::size_t i = start + k;
