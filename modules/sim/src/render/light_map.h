@@ -11,6 +11,7 @@
 // corners, at most kMaxSamplesPerAxis per axis).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -38,5 +39,19 @@ class LightMap {
   std::vector<FaceGrid> grids_;  // 6 per box
   std::vector<float> samples_;
 };
+
+// Inline: called once per pixel.
+inline float LightMap::At(std::uint32_t box, const FaceCoords& c) const {
+  const FaceGrid& g = grids_[6 * box + static_cast<std::uint32_t>(c.face)];
+  const float x = std::clamp(c.u * g.inv_step_u, 0.0f, static_cast<float>(g.nu - 1));
+  const float y = std::clamp(c.v * g.inv_step_v, 0.0f, static_cast<float>(g.nv - 1));
+  const std::int32_t i = std::min(static_cast<std::int32_t>(x), g.nu - 2);
+  const std::int32_t j = std::min(static_cast<std::int32_t>(y), g.nv - 2);
+  const float fx = x - static_cast<float>(i), fy = y - static_cast<float>(j);
+  const float* row = samples_.data() + g.offset + static_cast<std::uint32_t>(j * g.nu + i);
+  const float a = row[0] + (row[1] - row[0]) * fx;
+  const float b = row[g.nu] + (row[g.nu + 1] - row[g.nu]) * fx;
+  return a + (b - a) * fy;
+}
 
 }  // namespace evermap::sim::render

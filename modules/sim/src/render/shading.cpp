@@ -39,13 +39,4 @@ Shader::Shader(const Scene& scene) : frames_(Frames(scene)), light_(frames_, sce
   pane_colour_ = night + (day - night) * std::clamp(scene.lighting.daylight, 0.0f, 1.0f);
 }
 
-Rgb Shader::Shade(std::uint32_t prim, const Eigen::Vector3f& p) const {
-  const std::uint32_t box = prim / 6;
-  const int face = static_cast<int>(prim % 6);
-  const FaceCoords c = frames_[box].Coords(p, face);
-  const SurfaceSample s = EvaluateTexture(materials_[box], c);
-  if (s.window_pane) return pane_colour_;
-  return (s.albedo * light_.At(box, c)).cwiseMin(1.0f);
-}
-
 }  // namespace evermap::sim::render

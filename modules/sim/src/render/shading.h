@@ -38,6 +38,16 @@ class Shader {
   Rgb pane_colour_;
 };
 
+// Inline: called once per pixel.
+inline Rgb Shader::Shade(std::uint32_t prim, const Eigen::Vector3f& p) const {
+  const std::uint32_t box = prim / 6;
+  const int face = static_cast<int>(prim % 6);
+  const FaceCoords c = frames_[box].Coords(p, face);
+  const SurfaceSample s = EvaluateTexture(materials_[box], c);
+  if (s.window_pane) return pane_colour_;
+  return (s.albedo * light_.At(box, c)).cwiseMin(1.0f);
+}
+
 // sRGB 8-bit encoding of a linear value (clamped to [0, 1]) by table.
 inline constexpr int kSrgbTableSize = 4096;
 extern const std::array<std::uint8_t, kSrgbTableSize + 1> kSrgbTable;
