@@ -24,6 +24,7 @@ set(EVERMAP_SIM_WORLD_SOURCES
 # Ray casting and procedural textures (src/render/).
 set(EVERMAP_SIM_RENDER_SOURCES
   src/render/embree_scene.cpp
+  src/render/frame_pool.cpp
   src/render/light_map.cpp
   src/render/ray_cache.cpp
   src/render/renderer.cpp

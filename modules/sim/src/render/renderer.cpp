@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "render/embree_scene.h"
+#include "render/frame_pool.h"
 #include "render/image_tracer.h"
 #include "render/ray_cache.h"
 #include "render/shading.h"
@@ -35,7 +36,9 @@ Renderer::~Renderer() = default;
 cv::Mat Renderer::RenderPanorama(const Eigen::Isometry3d& camera_pose,
                                  const vision::EquirectCamera& camera) const {
   const auto rays = impl_->rays.Panorama(camera);
-  cv::Mat out(camera.height(), camera.width(), CV_8UC3);
+  cv::Mat out;
+  out.allocator = render::FramePool();
+  out.create(camera.height(), camera.width(), CV_8UC3);
   auto* bgr = out.ptr<std::uint8_t>();
   const render::Shader& shader = impl_->shader;
   const Eigen::Vector3f eye = camera_pose.translation().cast<float>();  // as TraceImage's ray origin
@@ -68,6 +71,8 @@ RgbdFrame Renderer::RenderRgbd(const Eigen::Isometry3d& camera_pose, const Pinho
                                double max_range_m) const {
   const auto rays = impl_->rays.Pinhole(camera);
   RgbdFrame frame;
+  frame.colour.allocator = render::FramePool();
+  frame.depth.allocator = render::FramePool();
   frame.colour.create(camera.height, camera.width, CV_8UC3);
   frame.depth.create(camera.height, camera.width, CV_32FC1);
   auto* bgr = frame.colour.ptr<std::uint8_t>();
