@@ -27,6 +27,17 @@ void TraceImage(const EmbreeScene& scene, const BearingTable& rays, const Eigen:
   int valid[16];
   std::size_t pixel[16];
   const auto w = static_cast<std::size_t>(rays.width);
+  // Embree only writes tfar and the hit: the per-ray constants are set once.
+  for (int k = 0; k < 16; ++k) {
+    packet.ray.org_x[k] = o.x();
+    packet.ray.org_y[k] = o.y();
+    packet.ray.org_z[k] = o.z();
+    packet.ray.tnear[k] = 0.0f;
+    packet.ray.time[k] = 0.0f;
+    packet.ray.mask[k] = 0xFFFFFFFFU;
+    packet.ray.id[k] = static_cast<unsigned>(k);
+    packet.ray.flags[k] = 0;
+  }
   for (int v0 = 0; v0 < rays.height; v0 += 4) {
     for (int u0 = 0; u0 < rays.width; u0 += 4) {
       for (int k = 0; k < 16; ++k) {
@@ -35,18 +46,10 @@ void TraceImage(const EmbreeScene& scene, const BearingTable& rays, const Eigen:
         const std::size_t i = valid[k] ? static_cast<std::size_t>(v) * w + static_cast<std::size_t>(u) : 0;
         pixel[k] = i;
         const float bx = rays.x[i], by = rays.y[i], bz = rays.z[i];
-        packet.ray.org_x[k] = o.x();
-        packet.ray.org_y[k] = o.y();
-        packet.ray.org_z[k] = o.z();
         packet.ray.dir_x[k] = r(0, 0) * bx + r(0, 1) * by + r(0, 2) * bz;
         packet.ray.dir_y[k] = r(1, 0) * bx + r(1, 1) * by + r(1, 2) * bz;
         packet.ray.dir_z[k] = r(2, 0) * bx + r(2, 1) * by + r(2, 2) * bz;
-        packet.ray.tnear[k] = 0.0f;
         packet.ray.tfar[k] = t_far;
-        packet.ray.time[k] = 0.0f;
-        packet.ray.mask[k] = 0xFFFFFFFFU;
-        packet.ray.id[k] = static_cast<unsigned>(k);
-        packet.ray.flags[k] = 0;
       }
       scene.Intersect16(valid, packet, /*coherent=*/true);
       for (int k = 0; k < 16; ++k) {
