@@ -27,6 +27,7 @@
 #include "evermap/vision/features.h"
 #include "evermap/vision/matching.h"
 #include "evermap/vision/relative_pose.h"
+#include "evermap/vision/view_shortlist.h"
 #include "evermap/vision/yaw_histogram.h"
 
 namespace evermap::app {
@@ -70,6 +71,9 @@ VisionConfig LoadVisionConfig(const std::string& ini_path) {
   if (auto s = ini.OptionalSection("vision_relative_pose")) {
     c.pose = config::LoadOptions<vision::RelativePoseOptions>(*s);
   }
+  // Used by one-against-many matching (localisation), not by these pairwise
+  // commands; validated so the shared file stays correct.
+  if (auto s = ini.OptionalSection("vision_shortlist")) config::LoadOptions<vision::ShortlistOptions>(*s);
   ini.ExpectAllConsumed();
   return c;
 }
