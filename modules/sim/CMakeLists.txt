@@ -76,3 +76,10 @@ evermap_add_module(sim
     mrpt::opengl
     mrpt::img
 )
+
+# MRPT 2.5's opengl classes (CBox, CSphere, ...) require 32-byte alignment
+# that their make_shared-based Create() does not guarantee; UBSan flags the
+# inline MRPT code instantiated here. Exempt only this file from that check.
+if(EVERMAP_SANITIZERS MATCHES "undefined")
+  set_source_files_properties(src/world_export.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
+endif()

@@ -7,7 +7,6 @@
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/opengl/CBox.h>
 #include <mrpt/opengl/CSetOfLines.h>
-#include <mrpt/opengl/CSphere.h>
 #include <mrpt/opengl/CText.h>
 #include <mrpt/opengl/COpenGLScene.h>
 #include <mrpt/serialization/CArchive.h>
@@ -47,8 +46,10 @@ std::vector<std::uint8_t> EncodeScene3D(const World& world, const Scene& scene) 
   }
   gl.insert(route);
   for (const Place& place : world.places()) {
-    auto marker = mrpt::opengl::CSphere::Create(0.15f);
-    marker->setLocation(place.xy.x(), place.xy.y(), 0.15);
+    // A small cube (MRPT 2.5's CSphere is misaligned under make_shared: UBSan).
+    auto marker = mrpt::opengl::CBox::Create(mrpt::math::TPoint3D(-0.12, -0.12, 0.0),
+                                             mrpt::math::TPoint3D(0.12, 0.12, 0.24));
+    marker->setLocation(place.xy.x(), place.xy.y(), 0.0);
     marker->setColor_u8(30, 90, 230);
     gl.insert(marker);
     auto label = mrpt::opengl::CText::Create(place.name);
