@@ -158,12 +158,20 @@ BENCHMARK(BM_YawHistogram)->Unit(benchmark::kMicrosecond);
 
 // One 1000-feature query against 1000 stored views of range(0) features
 // each (random descriptors, exhaustive search, one thread).
+// 1000 stored views of `rows` random binary descriptors each.
+struct StoredViews {
+  explicit StoredViews(size_t rows) {
+    for (uint32_t k = 0; k < 1000; ++k) stored.push_back(RandomBinary(rows, k));
+    for (const auto& s : stored) ptrs.push_back(&s);
+  }
+  std::vector<DescriptorMatrix> stored;
+  std::vector<const DescriptorMatrix*> ptrs;
+};
+
 void BM_MatchAgainst1000Views(benchmark::State& state) {
   const DescriptorMatrix query = Views().a.descriptors();
-  std::vector<DescriptorMatrix> stored;
-  for (uint32_t k = 0; k < 1000; ++k) stored.push_back(RandomBinary(static_cast<size_t>(state.range(0)), k));
-  std::vector<const DescriptorMatrix*> ptrs;
-  for (const auto& s : stored) ptrs.push_back(&s);
+  const StoredViews views(static_cast<size_t>(state.range(0)));
+  const auto& ptrs = views.ptrs;
   for (auto _ : state) {
     auto r = MatchAgainstViews(query, ptrs, MatchOptions{});
     benchmark::DoNotOptimize(r);
@@ -177,10 +185,8 @@ BENCHMARK(BM_MatchAgainst1000Views)->Arg(100)->Arg(1000)->Unit(benchmark::kMilli
 // The same through the two-pass shortlist (128 probe rows, 32 views in full).
 void BM_MatchAgainst1000ViewsShortlist(benchmark::State& state) {
   const DescriptorMatrix query = Views().a.descriptors();
-  std::vector<DescriptorMatrix> stored;
-  for (uint32_t k = 0; k < 1000; ++k) stored.push_back(RandomBinary(static_cast<size_t>(state.range(0)), k));
-  std::vector<const DescriptorMatrix*> ptrs;
-  for (const auto& s : stored) ptrs.push_back(&s);
+  const StoredViews views(static_cast<size_t>(state.range(0)));
+  const auto& ptrs = views.ptrs;
   for (auto _ : state) {
     auto r = MatchAgainstViewsShortlisted(query, ptrs, MatchOptions{}, ShortlistOptions{});
     benchmark::DoNotOptimize(r);

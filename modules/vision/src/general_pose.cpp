@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -139,25 +140,37 @@ void RefineGeneralPose(const Correspondences& c, std::span<const uint32_t> idx,
   }
 }
 
+// OpenGV's RANSAC on `problem` with the options' angular threshold (as
+// OpenGV's 1 - cos), iteration cap and confidence, seeded from `rng`; the
+// iterations go to `fit`. The model, or nullopt if none was found or it is
+// not finite.
+template <class Problem>
+std::optional<typename Problem::model_t> RunRansac(std::shared_ptr<Problem> problem, const RelativePoseOptions& o,
+                                                   std::mt19937_64& rng, ModelFit& fit) {
+  Reseed(*problem, rng);
+  opengv::sac::Ransac<Problem> ransac;
+  ransac.sac_model_ = std::move(problem);
+  ransac.threshold_ = 1.0 - std::cos(o.inlier_threshold_rad);
+  ransac.max_iterations_ = o.max_iterations;
+  ransac.probability_ = o.confidence;
+  const bool found = ransac.computeModel();
+  fit.iterations = ransac.iterations_;
+  if (!found || !ransac.model_coefficients_.allFinite()) return std::nullopt;
+  return ransac.model_coefficients_;
+}
+
 }  // namespace
 
 ModelFit FitGeneralPose(const Correspondences& c, const RelativePoseOptions& o, std::mt19937_64& rng) {
   ModelFit fit;
   if (c.size() < static_cast<size_t>(SampleSize(o.general_solver))) return fit;
   Adapter data(c);
-  auto problem = std::make_shared<CentralRelativePoseSacProblem>(
-      data.adapter, Algorithm(o.general_solver), /*randomSeed=*/false);
-  Reseed(*problem, rng);
-  opengv::sac::Ransac<CentralRelativePoseSacProblem> ransac;
-  ransac.sac_model_ = problem;
-  ransac.threshold_ = 1.0 - std::cos(o.inlier_threshold_rad);
-  ransac.max_iterations_ = o.max_iterations;
-  ransac.probability_ = o.confidence;
-  const bool found = ransac.computeModel();
-  fit.iterations = ransac.iterations_;
-  if (!found || !ransac.model_coefficients_.allFinite()) return fit;
-  Eigen::Matrix3d rotation = ransac.model_coefficients_.block<3, 3>(0, 0);
-  Eigen::Vector3d translation = ransac.model_coefficients_.col(3);
+  const auto model = RunRansac(std::make_shared<CentralRelativePoseSacProblem>(
+                                   data.adapter, Algorithm(o.general_solver), /*randomSeed=*/false),
+                               o, rng, fit);
+  if (!model) return fit;
+  Eigen::Matrix3d rotation = model->block<3, 3>(0, 0);
+  Eigen::Vector3d translation = model->col(3);
   if (!(translation.norm() > 1e-12)) return fit;
   translation.normalize();
   translation = CheiralTranslation(c, rotation, translation, o.inlier_threshold_rad);
@@ -191,17 +204,10 @@ ModelFit FitGeneralRotation(const Correspondences& c, const RelativePoseOptions&
   ModelFit fit;
   if (c.size() < 2) return fit;
   Adapter data(c);
-  auto problem = std::make_shared<RotationOnlySacProblem>(data.adapter, /*randomSeed=*/false);
-  Reseed(*problem, rng);
-  opengv::sac::Ransac<RotationOnlySacProblem> ransac;
-  ransac.sac_model_ = problem;
-  ransac.threshold_ = 1.0 - std::cos(o.inlier_threshold_rad);
-  ransac.max_iterations_ = o.max_iterations;
-  ransac.probability_ = o.confidence;
-  const bool found = ransac.computeModel();
-  fit.iterations = ransac.iterations_;
-  if (!found || !ransac.model_coefficients_.allFinite()) return fit;
-  Eigen::Matrix3d rotation = ransac.model_coefficients_;
+  const auto model =
+      RunRansac(std::make_shared<RotationOnlySacProblem>(data.adapter, /*randomSeed=*/false), o, rng, fit);
+  if (!model) return fit;
+  Eigen::Matrix3d rotation = *model;
   std::vector<uint32_t> inliers = RotationInliers(c, rotation, o.inlier_threshold_rad);
   for (int round = 0; o.refine && round < 10 && inliers.size() >= 2; ++round) {
     const std::vector<int> indices(inliers.begin(), inliers.end());
