@@ -4,6 +4,7 @@ evermap_add_module(io
     src/entry_codec.cpp
     src/entry_decoder.cpp
     src/rawlog_scan.cpp
+    src/rawlog_reader.cpp
     src/rawlog_summary.cpp
     src/rawlog_writer.cpp
     src/sandbox.cpp
