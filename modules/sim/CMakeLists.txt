@@ -34,7 +34,7 @@ set(EVERMAP_SIM_RENDER_SOURCES
   src/render/textures_surfaces.cpp
 )
 # Per-pixel shading is the hot loop of every simulated camera frame.
-set_source_files_properties(${EVERMAP_SIM_RENDER_SOURCES} PROPERTIES COMPILE_OPTIONS -O3)
+set_source_files_properties(${EVERMAP_SIM_RENDER_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
 
 # Sensors, robot, recording (src/).
 set(EVERMAP_SIM_ROBOT_SOURCES

@@ -52,6 +52,32 @@ struct BoxFrame {
     }
   }
 
+  // Face coordinates (u, v) of n world points (x, y, z) on one face, with
+  // the same arithmetic as Coords() (so the same bits); the extent and face
+  // go to `extent`. A separate loop per face so each vectorises.
+  template <int kN>
+  void CoordsN(const float* x, const float* y, const float* z, int face, float* u, float* v,
+               FaceCoords* extent) const {
+    float qx[kN], qy[kN], qz[kN];
+    for (int k = 0; k < kN; ++k) {
+      const float dx = x[k] - centre.x();
+      const float dy = y[k] - centre.y();
+      qx[k] = cos_yaw * dx + sin_yaw * dy;
+      qy[k] = -sin_yaw * dx + cos_yaw * dy;
+      qz[k] = z[k] - centre.z();
+    }
+    const float hx = half.x(), hy = half.y(), hz = half.z();
+    *extent = Coords(centre, face);  // width, height, face (u, v unused)
+    switch (face) {
+      case kFacePosX: for (int k = 0; k < kN; ++k) { u[k] = hy - qy[k]; v[k] = qz[k] + hz; } break;
+      case kFaceNegX: for (int k = 0; k < kN; ++k) { u[k] = qy[k] + hy; v[k] = qz[k] + hz; } break;
+      case kFacePosY: for (int k = 0; k < kN; ++k) { u[k] = qx[k] + hx; v[k] = qz[k] + hz; } break;
+      case kFaceNegY: for (int k = 0; k < kN; ++k) { u[k] = hx - qx[k]; v[k] = qz[k] + hz; } break;
+      case kFaceTop: for (int k = 0; k < kN; ++k) { u[k] = qx[k] + hx; v[k] = qy[k] + hy; } break;
+      default: for (int k = 0; k < kN; ++k) { u[k] = qx[k] + hx; v[k] = hy - qy[k]; } break;
+    }
+  }
+
   // Surface coordinates of world point p (assumed on `face`).
   FaceCoords Coords(const Eigen::Vector3f& p, int face) const {
     const float dx = p.x() - centre.x();

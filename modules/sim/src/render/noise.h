@@ -20,9 +20,14 @@ inline std::uint32_t Mix32(std::uint32_t x) {
 // Hashes of integer lattice coordinates: one mix of an odd-multiplier
 // combination (cheap enough for per-pixel use). Seeds are pre-mixed so that
 // nearby seeds give unrelated patterns.
-inline std::uint32_t Hash(std::uint32_t seed, std::int32_t a) {
-  return Mix32(Mix32(seed) + static_cast<std::uint32_t>(a) * 0x9e3779b1U);
+// The *Mixed variants take Mix32(seed) precomputed: per-pixel code hashes
+// with seeds that are constant per material, and the seed mix is a third to
+// half of a hash's cost.
+inline std::uint32_t HashMixed(std::uint32_t mixed_seed, std::int32_t a) {
+  return Mix32(mixed_seed + static_cast<std::uint32_t>(a) * 0x9e3779b1U);
 }
+
+inline std::uint32_t Hash(std::uint32_t seed, std::int32_t a) { return HashMixed(Mix32(seed), a); }
 
 inline std::uint32_t HashMixed(std::uint32_t mixed_seed, std::int32_t a, std::int32_t b) {
   return Mix32(mixed_seed + static_cast<std::uint32_t>(a) * 0x9e3779b1U + static_cast<std::uint32_t>(b) * 0x85ebca77U);
@@ -53,13 +58,12 @@ inline float Floor(float x) { return static_cast<float>(FloorInt(x)); }
 inline float Smooth(float t) { return t * t * (3.0f - 2.0f * t); }
 
 // Value noise in [0, 1): smooth interpolation of per-lattice-point hashes,
-// lattice spacing 1 in (x, y).
-inline float ValueNoise(std::uint32_t seed, float x, float y) {
+// lattice spacing 1 in (x, y); ms = Mix32(seed).
+inline float ValueNoiseMixed(std::uint32_t ms, float x, float y) {
   const std::int32_t ix = FloorInt(x);
   const std::int32_t iy = FloorInt(y);
   const float fx = Smooth(x - static_cast<float>(ix));
   const float fy = Smooth(y - static_cast<float>(iy));
-  const std::uint32_t ms = Mix32(seed);
   const float a = Unit(HashMixed(ms, ix, iy));
   const float b = Unit(HashMixed(ms, ix + 1, iy));
   const float c = Unit(HashMixed(ms, ix, iy + 1));
@@ -67,5 +71,7 @@ inline float ValueNoise(std::uint32_t seed, float x, float y) {
   const float ab = a + (b - a) * fx;
   return ab + ((c + (d - c) * fx) - ab) * fy;
 }
+
+inline float ValueNoise(std::uint32_t seed, float x, float y) { return ValueNoiseMixed(Mix32(seed), x, y); }
 
 }  // namespace evermap::sim::render

@@ -24,8 +24,21 @@ struct Renderer::Impl {
 
 namespace {
 
-Eigen::Vector3f HitPoint(const Eigen::Vector3f& o, float t, const float* dir) {
-  return {o.x() + t * dir[0], o.y() + t * dir[1], o.z() + t * dir[2]};
+// Shades a tile and writes its valid pixels into a BGR image (black where
+// nothing is hit).
+void StoreTile(const render::Shader& shader, const render::TileHits& hits, std::uint8_t* bgr) {
+  constexpr int kN = render::TileHits::kLanes;
+  render::Rgb colour[kN];
+  shader.ShadeTile(hits, colour);
+  std::uint8_t rgb[3 * kN];
+  render::EncodeSrgbN(colour, kN, rgb);
+  for (int k = 0; k < kN; ++k) {
+    if (!hits.valid[k]) continue;
+    std::uint8_t* px = bgr + 3 * hits.pixel[k];
+    px[0] = rgb[3 * k + 2];
+    px[1] = rgb[3 * k + 1];
+    px[2] = rgb[3 * k];
+  }
 }
 
 }  // namespace
@@ -41,15 +54,9 @@ cv::Mat Renderer::RenderPanorama(const Eigen::Isometry3d& camera_pose,
   out.create(camera.height(), camera.width(), CV_8UC3);
   auto* bgr = out.ptr<std::uint8_t>();
   const render::Shader& shader = impl_->shader;
-  const Eigen::Vector3f eye = camera_pose.translation().cast<float>();  // as TraceImage's ray origin
   render::TraceImage(impl_->embree, *rays, camera_pose, std::numeric_limits<float>::infinity(),
-                     [&](std::size_t pixel, std::uint32_t prim, float t, const float* dir) {
-                       std::uint8_t* px = bgr + 3 * pixel;
-                       if (prim == kNoPrim) {
-                         px[0] = px[1] = px[2] = 0;
-                         return;
-                       }
-                       render::StoreBgr(shader.Shade(prim, HitPoint(eye, t, dir)), px);
+                     [&](const render::TileHits& hits) {
+                       StoreTile(shader, hits, bgr);
                      });
   return out;
 }
@@ -61,8 +68,12 @@ cv::Mat Renderer::RenderPanoramaIds(const Eigen::Isometry3d& camera_pose,
   auto* ids = out.ptr<std::int32_t>();
   const render::Shader& shader = impl_->shader;
   render::TraceImage(impl_->embree, *rays, camera_pose, std::numeric_limits<float>::infinity(),
-                     [&](std::size_t pixel, std::uint32_t prim, float, const float*) {
-                       ids[pixel] = prim == kNoPrim ? 0 : static_cast<std::int32_t>(shader.ObjectId(prim));
+                     [&](const render::TileHits& hits) {
+                       for (int k = 0; k < render::TileHits::kLanes; ++k) {
+                         if (!hits.valid[k]) continue;
+                         const std::uint32_t prim = hits.prim[k];
+                         ids[hits.pixel[k]] = prim == kNoPrim ? 0 : static_cast<std::int32_t>(shader.ObjectId(prim));
+                       }
                      });
   return out;
 }
@@ -80,20 +91,17 @@ RgbdFrame Renderer::RenderRgbd(const Eigen::Isometry3d& camera_pose, const Pinho
   const auto max_depth = static_cast<float>(max_range_m);
   const render::Shader& shader = impl_->shader;
   const render::BearingTable& table = *rays;
-  const Eigen::Vector3f eye = camera_pose.translation().cast<float>();
   // The colour camera sees beyond the depth sensor's range, so rays are not
   // cut at max_range_m; only the depth is.
   render::TraceImage(impl_->embree, table, camera_pose, std::numeric_limits<float>::infinity(),
-                     [&](std::size_t pixel, std::uint32_t prim, float t, const float* dir) {
-                       std::uint8_t* px = bgr + 3 * pixel;
-                       if (prim == kNoPrim) {
-                         px[0] = px[1] = px[2] = 0;
-                         depth[pixel] = 0.0f;
-                         return;
+                     [&](const render::TileHits& hits) {
+                       StoreTile(shader, hits, bgr);
+                       for (int k = 0; k < render::TileHits::kLanes; ++k) {
+                         if (!hits.valid[k]) continue;
+                         const std::size_t pixel = hits.pixel[k];
+                         const float d = hits.t[k] * table.x[pixel];  // along the optical axis
+                         depth[pixel] = hits.prim[k] != kNoPrim && d <= max_depth ? d : 0.0f;
                        }
-                       render::StoreBgr(shader.Shade(prim, HitPoint(eye, t, dir)), px);
-                       const float d = t * table.x[pixel];  // along the optical axis
-                       depth[pixel] = d <= max_depth ? d : 0.0f;
                      });
   return frame;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 
 #include "render/noise.h"
@@ -23,21 +24,27 @@ inline bool InEllipse(float du, float dv, float ru, float rv) {
   return (du * du) / (ru * ru) + (dv * dv) / (rv * rv) < 1.0f;
 }
 
+// The per-material parts of PrepareMaterial() (textures_objects.cpp).
+std::uint32_t PosterSeed(std::uint32_t seed);
+Rgb PosterBackground(const Material& m);
+std::array<PreparedMaterial::ScreenWindow, 2> ScreenWindows(std::uint32_t seed);
+std::uint8_t LabelFaces(std::uint32_t seed);
+
 // Surfaces (textures_surfaces.cpp).
-Rgb Paint(const Material& m, const FaceCoords& c);
-Rgb Wood(const Material& m, const FaceCoords& c);
-Rgb Fabric(const Material& m, const FaceCoords& c);
-Rgb Carpet(const Material& m, const FaceCoords& c);
-Rgb Ceiling(const Material& m, const FaceCoords& c);
-Rgb Metal(const Material& m, const FaceCoords& c);
-Rgb Skin(const Material& m, const FaceCoords& c);
+Rgb Paint(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Wood(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Fabric(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Carpet(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Ceiling(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Metal(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Skin(const PreparedMaterial& p, const FaceCoords& c);
 
 // Objects (textures_objects.cpp).
-Rgb Books(const Material& m, const FaceCoords& c);
-Rgb Poster(const Material& m, const FaceCoords& c);
-SurfaceSample Window(const Material& m, const FaceCoords& c);
-Rgb Screen(const Material& m, const FaceCoords& c);
-Rgb Foliage(const Material& m, const FaceCoords& c);
-Rgb Cardboard(const Material& m, const FaceCoords& c);
+Rgb Books(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Poster(const PreparedMaterial& p, const FaceCoords& c);
+SurfaceSample Window(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Screen(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Foliage(const PreparedMaterial& p, const FaceCoords& c);
+Rgb Cardboard(const PreparedMaterial& p, const FaceCoords& c);
 
 }  // namespace evermap::sim::render::patterns

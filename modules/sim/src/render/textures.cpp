@@ -31,11 +31,32 @@ Rgb PaletteColour(std::uint32_t h) {
 
 }  // namespace patterns
 
-SurfaceSample EvaluateTexture(const Material& m, const FaceCoords& c) {
+PreparedMaterial PrepareMaterial(const Material& material) {
+  using namespace patterns;
+  PreparedMaterial p;
+  p.m = material;
+  const std::uint32_t seed = material.seed;
+  p.seed_mix = Mix32(seed);
+  switch (material.texture) {
+    case Texture::kPaint: p.aux_mix = Mix32(seed ^ 0xa11ceU); break;
+    case Texture::kCarpet: p.aux_mix = Mix32(seed + 7U); break;
+    case Texture::kBooks: p.aux_mix = Mix32(seed ^ 0xb00cU); break;
+    case Texture::kPoster:
+      p.aux_mix = Mix32(PosterSeed(seed));
+      p.background = PosterBackground(material);
+      break;
+    case Texture::kScreen: p.windows = ScreenWindows(seed); break;
+    case Texture::kCardboard: p.label_faces = LabelFaces(seed); break;
+    default: break;
+  }
+  return p;
+}
+
+SurfaceSample EvaluateTexture(const PreparedMaterial& m, const FaceCoords& c) {
   using namespace patterns;
   SurfaceSample s;
-  switch (m.texture) {
-    case Texture::kPlain: s.albedo = m.albedo; break;
+  switch (m.m.texture) {
+    case Texture::kPlain: s.albedo = m.m.albedo; break;
     case Texture::kPaint: s.albedo = Paint(m, c); break;
     case Texture::kWood: s.albedo = Wood(m, c); break;
     case Texture::kFabric: s.albedo = Fabric(m, c); break;
@@ -51,6 +72,44 @@ SurfaceSample EvaluateTexture(const Material& m, const FaceCoords& c) {
     case Texture::kCardboard: s.albedo = Cardboard(m, c); break;
   }
   return s;
+}
+
+void EvaluateTextureN(const PreparedMaterial& m, const FaceCoords& face, const float* u, const float* v, int n,
+                      SurfaceSample* out) {
+  using namespace patterns;
+  FaceCoords c = face;
+  // Albedo-only textures: pattern(m, c) for every point.
+  const auto each = [&](Rgb (*pattern)(const PreparedMaterial&, const FaceCoords&)) {
+    for (int k = 0; k < n; ++k) {
+      c.u = u[k];
+      c.v = v[k];
+      out[k] = SurfaceSample{pattern(m, c), false};
+    }
+  };
+  switch (m.m.texture) {
+    case Texture::kPlain:
+      for (int k = 0; k < n; ++k) out[k] = SurfaceSample{m.m.albedo, false};
+      break;
+    case Texture::kPaint: each(Paint); break;
+    case Texture::kWood: each(Wood); break;
+    case Texture::kFabric: each(Fabric); break;
+    case Texture::kCarpet: each(Carpet); break;
+    case Texture::kCeiling: each(Ceiling); break;
+    case Texture::kBooks: each(Books); break;
+    case Texture::kPoster: each(Poster); break;
+    case Texture::kWindow:
+      for (int k = 0; k < n; ++k) {
+        c.u = u[k];
+        c.v = v[k];
+        out[k] = Window(m, c);
+      }
+      break;
+    case Texture::kMetal: each(Metal); break;
+    case Texture::kScreen: each(Screen); break;
+    case Texture::kFoliage: each(Foliage); break;
+    case Texture::kSkin: each(Skin); break;
+    case Texture::kCardboard: each(Cardboard); break;
+  }
 }
 
 }  // namespace evermap::sim::render

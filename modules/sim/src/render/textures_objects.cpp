@@ -10,26 +10,62 @@ namespace {
 bool IsSide(const FaceCoords& c) { return c.face != kFaceTop && c.face != kFaceBottom; }
 bool IsLargeSide(const FaceCoords& c) { return IsSide(c) && c.width > 0.15f && c.height > 0.1f; }
 
-// Boundary i of a row of books: nominal 4.5 cm spacing, jittered by +-1.5 cm.
-float BookBoundary(std::uint32_t seed, std::int32_t level, std::int32_t i) {
-  return 0.045f * static_cast<float>(i) + 0.03f * (Unit(Hash(seed, level, i)) - 0.5f);
+// Boundary i of a row of books: nominal 4.5 cm spacing, jittered by +-1.5 cm
+// (seed_mix: the material's mixed seed).
+float BookBoundary(std::uint32_t seed_mix, std::int32_t level, std::int32_t i) {
+  return 0.045f * static_cast<float>(i) + 0.03f * (Unit(HashMixed(seed_mix, level, i)) - 0.5f);
 }
 
+// A leaf's half length: no leaf reaches further from its centre (the
+// margin covers rounding of the rotated ellipse test).
+constexpr float kLeafReach = 0.046f;
+
 }  // namespace
+
+std::uint32_t PosterSeed(std::uint32_t seed) { return Mix32(seed + 0x9057e2U); }
+
+Rgb PosterBackground(const Material& m) {
+  const std::uint32_t seed = PosterSeed(m.seed);
+  return (Unit(seed) < 0.5f) ? m.albedo : PaletteColour(seed) * 0.4f + Rgb(0.5f, 0.5f, 0.5f);
+}
+
+std::array<PreparedMaterial::ScreenWindow, 2> ScreenWindows(std::uint32_t seed) {
+  std::array<PreparedMaterial::ScreenWindow, 2> out;
+  for (std::int32_t w = 0; w < 2; ++w) {
+    const std::uint32_t h = Hash(seed, w);
+    PreparedMaterial::ScreenWindow& s = out[static_cast<std::size_t>(w)];
+    s.x0 = 0.05f + 0.35f * Unit(h);
+    s.y0 = 0.1f + 0.3f * Unit2(h);
+    s.x1 = s.x0 + 0.35f + 0.2f * Unit(Mix32(h));
+    s.y1 = s.y0 + 0.4f + 0.15f * Unit2(Mix32(h));
+    s.title = PaletteColour(h) * 0.8f;
+    s.text_seed = Mix32(h);
+  }
+  return out;
+}
+
+std::uint8_t LabelFaces(std::uint32_t seed) {
+  std::uint8_t bits = 0;
+  for (int face = 0; face < 6; ++face) {
+    if (Unit(Hash(seed, face)) < 0.6f) bits = static_cast<std::uint8_t>(bits | (1U << face));
+  }
+  return bits;
+}
 
 // Books: shelf levels of 38 cm, each a 2.5 cm board (the albedo, wood) then
 // a row of spines 1.5..7.5 cm wide, 20..32 cm tall, palette colours with a
 // dark or light title bar; gaps and the space above are the dark shelf back.
-Rgb Books(const Material& m, const FaceCoords& c) {
+Rgb Books(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
   if (!IsLargeSide(c)) return m.albedo;
   constexpr float level_h = 0.38f, board = 0.025f;
   const std::int32_t level = FloorInt(c.v * (1.0f / level_h));
   const float lv = c.v - static_cast<float>(level) * level_h;
   if (lv < board || c.u < 0.02f || c.u > c.width - 0.02f) return m.albedo;
   std::int32_t i = FloorInt(c.u * (1.0f / 0.045f));
-  if (c.u < BookBoundary(m.seed, level, i)) --i;
-  else if (c.u >= BookBoundary(m.seed, level, i + 1)) ++i;
-  const std::uint32_t h = Hash(m.seed ^ 0xb00cU, level, i);
+  if (c.u < BookBoundary(p.seed_mix, level, i)) --i;
+  else if (c.u >= BookBoundary(p.seed_mix, level, i + 1)) ++i;
+  const std::uint32_t h = HashMixed(p.aux_mix, level, i);  // seed ^ 0xb00c
   const float book_h = 0.2f + 0.12f * Unit2(h);
   const float y = lv - board;
   if (Unit(h) < 0.07f || y > book_h) return Rgb(0.03f, 0.025f, 0.02f);
@@ -47,18 +83,18 @@ Rgb Books(const Material& m, const FaceCoords& c) {
 // >= 8 cm), each empty or holding a filled rectangle, circle, triangle, a
 // block of text strokes or a cross glyph in a contrasting palette colour,
 // inside a 2 cm white margin.
-Rgb Poster(const Material& m, const FaceCoords& c) {
+Rgb Poster(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
   if (!IsLargeSide(c)) return m.albedo;
   const float margin = 0.02f;
   if (c.u < margin || c.v < margin || c.u > c.width - margin || c.v > c.height - margin) {
     return {0.85f, 0.85f, 0.82f};
   }
-  const std::uint32_t seed = Mix32(m.seed + 0x9057e2U);
-  const Rgb background = (Unit(seed) < 0.5f) ? m.albedo : PaletteColour(seed) * 0.4f + Rgb(0.5f, 0.5f, 0.5f);
+  const Rgb& background = p.background;
   const float cell = std::max(0.08f, m.pattern_scale_m);
   const std::int32_t iu = FloorInt(c.u / cell), iv = FloorInt(c.v / cell);
   const float lu = c.u / cell - static_cast<float>(iu), lv = c.v / cell - static_cast<float>(iv);
-  const std::uint32_t h = Hash(seed, iu, iv);
+  const std::uint32_t h = HashMixed(p.aux_mix, iu, iv);  // Mix32(PosterSeed)
   const Rgb ink = PaletteColour(Mix32(h)) * 0.9f;
   const float du = lu - 0.5f, dv = lv - 0.5f;
   const float size = 0.3f + 0.15f * Unit2(h);  // half-size in cell units
@@ -86,7 +122,8 @@ Rgb Poster(const Material& m, const FaceCoords& c) {
 
 // Windows: a frame (the albedo) 6 cm wide around panes of ~0.7 x 0.8 m;
 // panes are flagged emissive. Thin faces are frame.
-SurfaceSample Window(const Material& m, const FaceCoords& c) {
+SurfaceSample Window(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
   SurfaceSample s;
   s.albedo = m.albedo;
   if (!IsLargeSide(c)) return s;
@@ -103,22 +140,22 @@ SurfaceSample Window(const Material& m, const FaceCoords& c) {
 
 // Screens: black 1.5 cm bezel, a desktop colour and up to two application
 // windows with title bars and text lines; other faces are dark plastic.
-Rgb Screen(const Material& m, const FaceCoords& c) {
+Rgb Screen(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
   const Rgb plastic(0.03f, 0.03f, 0.035f);
   if (!IsLargeSide(c)) return plastic;
   const float bezel = 0.015f;
   if (c.u < bezel || c.v < bezel || c.u > c.width - bezel || c.v > c.height - bezel) return plastic;
   const float x = (c.u - bezel) / (c.width - 2 * bezel), y = (c.v - bezel) / (c.height - 2 * bezel);
   Rgb out = m.albedo * 0.6f + Rgb(0.02f, 0.05f, 0.15f);
-  for (std::int32_t w = 0; w < 2; ++w) {
-    const std::uint32_t h = Hash(m.seed, w);
-    const float x0 = 0.05f + 0.35f * Unit(h), y0 = 0.1f + 0.3f * Unit2(h);
-    const float x1 = x0 + 0.35f + 0.2f * Unit(Mix32(h)), y1 = y0 + 0.4f + 0.15f * Unit2(Mix32(h));
+  for (const PreparedMaterial::ScreenWindow& w : p.windows) {
+    const float x0 = w.x0, y0 = w.y0, x1 = w.x1, y1 = w.y1;
     if (!InRect(x, y, x0, y0, x1, y1)) continue;
-    if (y > y1 - 0.1f) return PaletteColour(h) * 0.8f;  // title bar
+    if (y > y1 - 0.1f) return w.title;  // title bar
     const float row = (y1 - 0.1f - y) * c.height * (1.0f / 0.02f);
     out = Rgb(0.8f, 0.8f, 0.78f);
-    if (row - Floor(row) < 0.5f && x > x0 + 0.05f && x < x1 - 0.05f - 0.2f * Unit(Hash(h, FloorInt(row)))) {
+    if (row - Floor(row) < 0.5f && x > x0 + 0.05f &&
+        x < x1 - 0.05f - 0.2f * Unit(HashMixed(w.text_seed, FloorInt(row)))) {
       out = Rgb(0.1f, 0.1f, 0.12f);
     }
   }
@@ -126,24 +163,31 @@ Rgb Screen(const Material& m, const FaceCoords& c) {
 }
 
 // Foliage: one leaf (rotated ellipse) per 6 cm cell, tested over the 3 x 3
-// neighbourhood so leaves overlap; dark green gaps between them.
-Rgb Foliage(const Material& m, const FaceCoords& c) {
+// neighbourhood so leaves overlap (where they do, the larger hash is on
+// top); dark green gaps between them. The cheap tests (hash order, reach)
+// run first: most neighbours never need their leaf direction.
+Rgb Foliage(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
   const float cell = 0.06f;
   const std::int32_t iu = FloorInt(c.u / cell), iv = FloorInt(c.v / cell);
   Rgb out(0.02f, 0.05f, 0.015f);
   std::uint32_t best = 0;
   for (std::int32_t a = -1; a <= 1; ++a) {
     for (std::int32_t b = -1; b <= 1; ++b) {
-      const std::uint32_t h = Hash(m.seed, iu + a, iv + b);
+      const std::uint32_t h = HashMixed(p.seed_mix, iu + a, iv + b);
+      if (h <= best) continue;
       const float cu = (static_cast<float>(iu + a) + Unit(h)) * cell;
+      const float du = c.u - cu;
+      if (std::fabs(du) >= kLeafReach) continue;
       const float cv = (static_cast<float>(iv + b) + Unit2(h)) * cell;
+      const float dv = c.v - cv;
+      if (std::fabs(dv) >= kLeafReach) continue;
       const std::uint32_t hd = Mix32(h);  // leaf direction: a hashed unit vector
       const float dx = Unit(hd) - 0.5f, dy = Unit2(hd) - 0.5f;
       const float inv = 1.0f / std::sqrt(dx * dx + dy * dy + 1e-6f);
       const float ca = dx * inv, sa = dy * inv;
-      const float du = c.u - cu, dv = c.v - cv;
       const float pu = ca * du + sa * dv, pv = -sa * du + ca * dv;
-      if (InEllipse(pu, pv, 0.045f, 0.018f) && h > best) {
+      if (InEllipse(pu, pv, 0.045f, 0.018f)) {
         best = h;
         out = m.albedo * (0.55f + 0.6f * Unit(Mix32(h + 1U)));
       }
@@ -154,12 +198,12 @@ Rgb Foliage(const Material& m, const FaceCoords& c) {
 
 // Cardboard: mottled brown, a 5 cm band of pale tape across the middle of
 // each face, and on some side faces a white label with black lines.
-Rgb Cardboard(const Material& m, const FaceCoords& c) {
-  Rgb a = m.albedo * (0.9f + 0.12f * ValueNoise(m.seed, c.u * (1.0f / 0.25f), c.v * (1.0f / 0.25f)));
+Rgb Cardboard(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
+  Rgb a = m.albedo * (0.9f + 0.12f * ValueNoiseMixed(p.seed_mix, c.u * (1.0f / 0.25f), c.v * (1.0f / 0.25f)));
   const float tape_axis = IsSide(c) ? c.v - 0.5f * c.height : c.u - 0.5f * c.width;
   if (std::fabs(tape_axis) < 0.025f) return Rgb(0.72f, 0.68f, 0.55f);
-  const std::uint32_t h = Hash(m.seed, c.face);
-  if (IsSide(c) && Unit(h) < 0.6f && c.width > 0.2f && c.height > 0.15f) {
+  if (IsSide(c) && ((p.label_faces >> c.face) & 1U) && c.width > 0.2f && c.height > 0.15f) {
     const float u0 = c.width - 0.14f, v0 = 0.03f;
     if (InRect(c.u, c.v, u0, v0, u0 + 0.11f, v0 + 0.08f)) {
       const float line = (c.v - v0 - 0.01f) * (1.0f / 0.02f);

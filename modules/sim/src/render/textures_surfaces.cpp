@@ -12,12 +12,13 @@ bool IsSide(const FaceCoords& c) { return c.face != kFaceTop && c.face != kFaceB
 
 // Paint: low-frequency blotches (value noise, 0.5 m lattice) plus sparse
 // crisp scuffs and marks in the lower 1.3 m of walls.
-Rgb Paint(const Material& m, const FaceCoords& c) {
-  const float blotch = ValueNoise(m.seed, c.u * (1.0f / 0.5f), c.v * (1.0f / 0.5f));
+Rgb Paint(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
+  const float blotch = ValueNoiseMixed(p.seed_mix, c.u * (1.0f / 0.5f), c.v * (1.0f / 0.5f));
   Rgb a = m.albedo * (0.88f + 0.2f * blotch);
   constexpr float cu = 0.45f, cv = 0.3f;
   const std::int32_t iu = FloorInt(c.u * (1.0f / cu)), iv = FloorInt(c.v * (1.0f / cv));
-  const std::uint32_t h = Hash(m.seed ^ 0xa11ceU, iu, iv);
+  const std::uint32_t h = HashMixed(p.aux_mix, iu, iv);  // seed ^ 0xa11ce
   if (c.v < 1.3f && Unit(h) < 0.14f) {
     const float ou = (static_cast<float>(iu) + 0.25f + 0.5f * Unit2(h)) * cu;
     const float ov = (static_cast<float>(iv) + 0.3f + 0.4f * Unit(Mix32(h))) * cv;
@@ -30,11 +31,12 @@ Rgb Paint(const Material& m, const FaceCoords& c) {
 
 // Wood: planks ~18 cm wide along u with per-plank tone, 1 cm seams, and
 // slanted grain stripes of ~2.5 cm period.
-Rgb Wood(const Material& m, const FaceCoords& c) {
+Rgb Wood(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
   const float plank_w = std::max(0.12f, 1.8f * m.pattern_scale_m);
   const std::int32_t plank = FloorInt(c.v / plank_w);
   const float in_plank = c.v - static_cast<float>(plank) * plank_w;
-  const std::uint32_t h = Hash(m.seed, plank);
+  const std::uint32_t h = HashMixed(p.seed_mix, plank);
   Rgb a = m.albedo * (0.85f + 0.3f * Unit(h));
   const float slope = 0.04f * (Unit(Mix32(h)) - 0.5f);  // grain slightly slanted per plank
   const float ring = (in_plank + slope * c.u) * (1.0f / 0.025f) + 7.0f * Unit2(h);
@@ -46,12 +48,13 @@ Rgb Wood(const Material& m, const FaceCoords& c) {
 
 // Fabric: a low-contrast weave of >= 1.5 cm period, mottled, with stitched
 // panel seams every ~25 cm.
-Rgb Fabric(const Material& m, const FaceCoords& c) {
+Rgb Fabric(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
   const float period = std::max(0.015f, 0.2f * m.pattern_scale_m);
   const std::int32_t iu = FloorInt(c.u / period), iv = FloorInt(c.v / period);
   const bool warp_up = ((iu + iv) & 1) == 0;
   Rgb a = m.albedo * (warp_up ? 1.0f : 0.9f);
-  a *= 0.9f + 0.2f * ValueNoise(m.seed, c.u * (1.0f / 0.2f), c.v * (1.0f / 0.2f));
+  a *= 0.9f + 0.2f * ValueNoiseMixed(p.seed_mix, c.u * (1.0f / 0.2f), c.v * (1.0f / 0.2f));
   constexpr float seam = 0.25f;
   const float su = c.u - Floor(c.u * (1.0f / seam)) * seam;
   if (su < 0.008f) a *= 0.6f;
@@ -60,18 +63,19 @@ Rgb Fabric(const Material& m, const FaceCoords& c) {
 
 // Carpet: 50 cm tiles with per-tile tone and alternating pile direction
 // stripes, dark tile joints, sparse 2-3 cm speckles.
-Rgb Carpet(const Material& m, const FaceCoords& c) {
+Rgb Carpet(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
   constexpr float tile = 0.5f;
   const std::int32_t tu = FloorInt(c.u * (1.0f / tile)), tv = FloorInt(c.v * (1.0f / tile));
   const float lu = c.u - static_cast<float>(tu) * tile, lv = c.v - static_cast<float>(tv) * tile;
-  const std::uint32_t h = Hash(m.seed, tu, tv);
+  const std::uint32_t h = HashMixed(p.seed_mix, tu, tv);
   Rgb a = m.albedo * (0.88f + 0.24f * Unit(h));
   const float along = ((tu + tv) & 1) ? lu : lv;
   const float stripe = along * (1.0f / 0.05f);
   if (stripe - Floor(stripe) < 0.5f) a *= 0.93f;
   constexpr float sp = 0.04f;
   const std::int32_t su = FloorInt(c.u * (1.0f / sp)), sv = FloorInt(c.v * (1.0f / sp));
-  const std::uint32_t hs = Hash(m.seed + 7U, su, sv);
+  const std::uint32_t hs = HashMixed(p.aux_mix, su, sv);  // seed + 7
   if (Unit(hs) < 0.12f) {
     const float du = c.u - (static_cast<float>(su) + 0.5f) * sp, dv = c.v - (static_cast<float>(sv) + 0.5f) * sp;
     if (du * du + dv * dv < 0.012f * 0.012f) a *= (Unit2(hs) < 0.5f) ? 0.7f : 1.3f;
@@ -82,12 +86,13 @@ Rgb Carpet(const Material& m, const FaceCoords& c) {
 
 // Ceiling: 60 cm tiles, 2 cm grey grid, some tiles are white lamp panels
 // with a frame, a faint per-tile tone on the rest.
-Rgb Ceiling(const Material& m, const FaceCoords& c) {
+Rgb Ceiling(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
   constexpr float tile = 0.6f;
   const std::int32_t tu = FloorInt(c.u * (1.0f / tile)), tv = FloorInt(c.v * (1.0f / tile));
   const float lu = c.u - static_cast<float>(tu) * tile, lv = c.v - static_cast<float>(tv) * tile;
   if (lu < 0.02f || lv < 0.02f) return m.albedo * 0.55f;
-  const std::uint32_t h = Hash(m.seed, tu, tv);
+  const std::uint32_t h = HashMixed(p.seed_mix, tu, tv);
   if (Unit(h) < 0.12f) {
     if (lu < 0.06f || lv < 0.06f || lu > tile - 0.04f || lv > tile - 0.04f) return m.albedo * 0.8f;
     return {1.0f, 1.0f, 0.97f};
@@ -97,8 +102,9 @@ Rgb Ceiling(const Material& m, const FaceCoords& c) {
 
 // Metal: brushed streaks; tall side faces get drawer seams every 30 cm with
 // a dark handle bar under each seam.
-Rgb Metal(const Material& m, const FaceCoords& c) {
-  Rgb a = m.albedo * (0.9f + 0.12f * ValueNoise(m.seed, c.u * (1.0f / 0.4f), c.v * (1.0f / 0.03f)));
+Rgb Metal(const PreparedMaterial& p, const FaceCoords& c) {
+  const Material& m = p.m;
+  Rgb a = m.albedo * (0.9f + 0.12f * ValueNoiseMixed(p.seed_mix, c.u * (1.0f / 0.4f), c.v * (1.0f / 0.03f)));
   if (IsSide(c) && c.height > 0.45f && c.width > 0.25f) {
     constexpr float drawer = 0.3f;
     const float lv = c.v - Floor(c.v * (1.0f / drawer)) * drawer;
@@ -109,8 +115,8 @@ Rgb Metal(const Material& m, const FaceCoords& c) {
   return a;
 }
 
-Rgb Skin(const Material& m, const FaceCoords& c) {
-  return m.albedo * (0.92f + 0.12f * ValueNoise(m.seed, c.u * (1.0f / 0.1f), c.v * (1.0f / 0.1f)));
+Rgb Skin(const PreparedMaterial& p, const FaceCoords& c) {
+  return p.m.albedo * (0.92f + 0.12f * ValueNoiseMixed(p.seed_mix, c.u * (1.0f / 0.1f), c.v * (1.0f / 0.1f)));
 }
 
 }  // namespace evermap::sim::render::patterns
