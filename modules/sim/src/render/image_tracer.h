@@ -3,7 +3,8 @@
 // every packet's hits (tile_hits.h) to a callback:
 //   on_tile(const TileHits& hits)
 // Deterministic: the traversal order and arithmetic are fixed. The per-lane
-// loops here are written to vectorise.
+// loops here are written to vectorise. Lanes off the image (partial tiles)
+// have zero bearings and are masked out.
 #pragma once
 
 #include <algorithm>
@@ -43,41 +44,24 @@ void TraceImage(const EmbreeScene& scene, const BearingTable& rays, const Eigen:
     packet.ray.id[k] = static_cast<unsigned>(k);
     packet.ray.flags[k] = 0;
   }
-  for (int v0 = 0; v0 < rays.height; v0 += 4) {
-    for (int u0 = 0; u0 < rays.width; u0 += 4) {
-      // Lanes off the image (partial tiles at the right and bottom edges)
-      // trace pixel 0 and are masked out.
+  static_assert(BearingTable::kLanes == 16, "one packet per bearing tile");
+  for (int tv = 0; tv < rays.TilesV(); ++tv) {
+    for (int tu = 0; tu < rays.TilesU(); ++tu) {
+      const int u0 = 4 * tu, v0 = 4 * tv;
       for (int k = 0; k < 16; ++k) {
         const int u = u0 + (k & 3), v = v0 + (k >> 2);
         hits.valid[k] = u < rays.width && v < rays.height;
         valid[k] = hits.valid[k] ? -1 : 0;
         hits.pixel[k] = hits.valid[k] ? static_cast<std::size_t>(v) * w + static_cast<std::size_t>(u) : 0;
       }
-      for (int row = 0; row < 4; ++row) {
-        // A full row's 4 pixels are consecutive in the table: contiguous
-        // loads let this loop vectorise.
-        const std::size_t* px = hits.pixel + 4 * row;
-        const bool full_row = hits.valid[4 * row + 3];
-        const float* bx = full_row ? rays.x.data() + px[0] : nullptr;
-        const float* by = full_row ? rays.y.data() + px[0] : nullptr;
-        const float* bz = full_row ? rays.z.data() + px[0] : nullptr;
-        float* dx = packet.ray.dir_x + 4 * row;
-        float* dy = packet.ray.dir_y + 4 * row;
-        float* dz = packet.ray.dir_z + 4 * row;
-        if (full_row) {
-          for (int j = 0; j < 4; ++j) {
-            dx[j] = r00 * bx[j] + r01 * by[j] + r02 * bz[j];
-            dy[j] = r10 * bx[j] + r11 * by[j] + r12 * bz[j];
-            dz[j] = r20 * bx[j] + r21 * by[j] + r22 * bz[j];
-          }
-        } else {
-          for (int j = 0; j < 4; ++j) {
-            const float x = rays.x[px[j]], y = rays.y[px[j]], z = rays.z[px[j]];
-            dx[j] = r00 * x + r01 * y + r02 * z;
-            dy[j] = r10 * x + r11 * y + r12 * z;
-            dz[j] = r20 * x + r21 * y + r22 * z;
-          }
-        }
+      const float* bx = rays.Tile(tu, tv);
+      const float* by = bx + 16;
+      const float* bz = bx + 32;
+      hits.bearing_x = bx;
+      for (int k = 0; k < 16; ++k) {
+        packet.ray.dir_x[k] = r00 * bx[k] + r01 * by[k] + r02 * bz[k];
+        packet.ray.dir_y[k] = r10 * bx[k] + r11 * by[k] + r12 * bz[k];
+        packet.ray.dir_z[k] = r20 * bx[k] + r21 * by[k] + r22 * bz[k];
       }
       for (int k = 0; k < 16; ++k) packet.ray.tfar[k] = t_far;
       scene.Intersect16(valid, packet, /*coherent=*/true);

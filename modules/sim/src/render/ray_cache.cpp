@@ -16,18 +16,18 @@ BearingTable Allocate(int width, int height) {
   BearingTable t;
   t.width = width;
   t.height = height;
-  const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  t.x.resize(n);
-  t.y.resize(n);
-  t.z.resize(n);
+  const auto tiles = static_cast<std::size_t>(t.TilesU()) * static_cast<std::size_t>(t.TilesV());
+  t.tiles.assign(tiles * 3 * BearingTable::kLanes, 0.0f);
   return t;
 }
 
 void Set(BearingTable& t, int u, int v, const Eigen::Vector3d& b) {
-  const auto i = static_cast<std::size_t>(v) * static_cast<std::size_t>(t.width) + static_cast<std::size_t>(u);
-  t.x[i] = static_cast<float>(b.x());
-  t.y[i] = static_cast<float>(b.y());
-  t.z[i] = static_cast<float>(b.z());
+  constexpr int kTile = BearingTable::kTile, kLanes = BearingTable::kLanes;
+  float* tile = t.Tile(u / kTile, v / kTile);
+  const int lane = (v % kTile) * kTile + u % kTile;
+  tile[lane] = static_cast<float>(b.x());
+  tile[kLanes + lane] = static_cast<float>(b.y());
+  tile[2 * kLanes + lane] = static_cast<float>(b.z());
 }
 
 // Finds or builds the table of `camera` in `entries` (most recent last).

@@ -19,12 +19,28 @@
 
 namespace evermap::sim::render {
 
-// Unit bearings in the camera body frame, row-major (index v * width + u),
-// structure of arrays.
+// Unit bearings in the camera body frame, in the 4 x 4 pixel tiles that
+// TraceImage casts as one packet, so a packet's bearings are one contiguous
+// 192-byte block: tiles row-major over the image, each tile x[16], y[16],
+// z[16], lane k = pixel (4 tu + k % 4, 4 tv + k / 4). Lanes off the image
+// (partial tiles at the right and bottom) are zero.
 struct BearingTable {
+  static constexpr int kTile = 4;
+  static constexpr int kLanes = kTile * kTile;
   int width = 0;
   int height = 0;
-  std::vector<float> x, y, z;
+  std::vector<float> tiles;
+
+  int TilesU() const { return (width + kTile - 1) / kTile; }
+  int TilesV() const { return (height + kTile - 1) / kTile; }
+  // The 3 x kLanes bearings of tile (tu, tv).
+  const float* Tile(int tu, int tv) const { return tiles.data() + TileOffset(tu, tv); }
+  float* Tile(int tu, int tv) { return tiles.data() + TileOffset(tu, tv); }
+
+ private:
+  std::size_t TileOffset(int tu, int tv) const {
+    return static_cast<std::size_t>(3 * kLanes) * static_cast<std::size_t>(tv * TilesU() + tu);
+  }
 };
 
 BearingTable MakePanoramaBearings(const vision::EquirectCamera& camera);

@@ -90,16 +90,15 @@ RgbdFrame Renderer::RenderRgbd(const Eigen::Isometry3d& camera_pose, const Pinho
   auto* depth = frame.depth.ptr<float>();
   const auto max_depth = static_cast<float>(max_range_m);
   const render::Shader& shader = impl_->shader;
-  const render::BearingTable& table = *rays;
   // The colour camera sees beyond the depth sensor's range, so rays are not
   // cut at max_range_m; only the depth is.
-  render::TraceImage(impl_->embree, table, camera_pose, std::numeric_limits<float>::infinity(),
+  render::TraceImage(impl_->embree, *rays, camera_pose, std::numeric_limits<float>::infinity(),
                      [&](const render::TileHits& hits) {
                        StoreTile(shader, hits, bgr);
                        for (int k = 0; k < render::TileHits::kLanes; ++k) {
                          if (!hits.valid[k]) continue;
                          const std::size_t pixel = hits.pixel[k];
-                         const float d = hits.t[k] * table.x[pixel];  // along the optical axis
+                         const float d = hits.t[k] * hits.bearing_x[k];  // along the optical axis
                          depth[pixel] = hits.prim[k] != kNoPrim && d <= max_depth ? d : 0.0f;
                        }
                      });

@@ -77,38 +77,23 @@ SurfaceSample EvaluateTexture(const PreparedMaterial& m, const FaceCoords& c) {
 void EvaluateTextureN(const PreparedMaterial& m, const FaceCoords& face, const float* u, const float* v, int n,
                       SurfaceSample* out) {
   using namespace patterns;
-  FaceCoords c = face;
-  // Albedo-only textures: pattern(m, c) for every point.
-  const auto each = [&](Rgb (*pattern)(const PreparedMaterial&, const FaceCoords&)) {
-    for (int k = 0; k < n; ++k) {
-      c.u = u[k];
-      c.v = v[k];
-      out[k] = SurfaceSample{pattern(m, c), false};
-    }
-  };
   switch (m.m.texture) {
     case Texture::kPlain:
       for (int k = 0; k < n; ++k) out[k] = SurfaceSample{m.m.albedo, false};
       break;
-    case Texture::kPaint: each(Paint); break;
-    case Texture::kWood: each(Wood); break;
-    case Texture::kFabric: each(Fabric); break;
-    case Texture::kCarpet: each(Carpet); break;
-    case Texture::kCeiling: each(Ceiling); break;
-    case Texture::kBooks: each(Books); break;
-    case Texture::kPoster: each(Poster); break;
-    case Texture::kWindow:
-      for (int k = 0; k < n; ++k) {
-        c.u = u[k];
-        c.v = v[k];
-        out[k] = Window(m, c);
-      }
-      break;
-    case Texture::kMetal: each(Metal); break;
-    case Texture::kScreen: each(Screen); break;
-    case Texture::kFoliage: each(Foliage); break;
-    case Texture::kSkin: each(Skin); break;
-    case Texture::kCardboard: each(Cardboard); break;
+    case Texture::kPaint: PaintN(m, face, u, v, n, out); break;
+    case Texture::kWood: WoodN(m, face, u, v, n, out); break;
+    case Texture::kFabric: FabricN(m, face, u, v, n, out); break;
+    case Texture::kCarpet: CarpetN(m, face, u, v, n, out); break;
+    case Texture::kCeiling: CeilingN(m, face, u, v, n, out); break;
+    case Texture::kBooks: BooksN(m, face, u, v, n, out); break;
+    case Texture::kPoster: PosterN(m, face, u, v, n, out); break;
+    case Texture::kWindow: WindowN(m, face, u, v, n, out); break;
+    case Texture::kMetal: MetalN(m, face, u, v, n, out); break;
+    case Texture::kScreen: ScreenN(m, face, u, v, n, out); break;
+    case Texture::kFoliage: FoliageN(m, face, u, v, n, out); break;
+    case Texture::kSkin: SkinN(m, face, u, v, n, out); break;
+    case Texture::kCardboard: CardboardN(m, face, u, v, n, out); break;
   }
 }
 

@@ -214,4 +214,31 @@ Rgb Cardboard(const PreparedMaterial& p, const FaceCoords& c) {
   return a;
 }
 
+// The patterns over n points of a face (see Sweep); flatten: the pattern
+// inlines into the loop even where it is too large for the inliner.
+[[gnu::flatten]] void BooksN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+                          SurfaceSample* out) {
+  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Books(q, f); }, p, c, u, v, n, out);
+}
+[[gnu::flatten]] void PosterN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+                          SurfaceSample* out) {
+  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Poster(q, f); }, p, c, u, v, n, out);
+}
+[[gnu::flatten]] void WindowN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+                          SurfaceSample* out) {
+  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Window(q, f); }, p, c, u, v, n, out);
+}
+[[gnu::flatten]] void ScreenN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+                          SurfaceSample* out) {
+  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Screen(q, f); }, p, c, u, v, n, out);
+}
+[[gnu::flatten]] void FoliageN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+                          SurfaceSample* out) {
+  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Foliage(q, f); }, p, c, u, v, n, out);
+}
+[[gnu::flatten]] void CardboardN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+                          SurfaceSample* out) {
+  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Cardboard(q, f); }, p, c, u, v, n, out);
+}
+
 }  // namespace evermap::sim::render::patterns

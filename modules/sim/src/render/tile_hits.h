@@ -14,6 +14,7 @@ struct TileHits {
   bool valid[kLanes];         // false: lane off the image, ignore it
   const std::uint32_t* prim;  // kLanes primitive ids, kNoPrim for no hit
   const float* t;             // kLanes ranges along the unit bearings
+  const float* bearing_x;     // kLanes body-frame bearing x (a pinhole's optical axis)
   alignas(64) float x[kLanes];  // world hit point (meaningless without a hit)
   alignas(64) float y[kLanes];
   alignas(64) float z[kLanes];
