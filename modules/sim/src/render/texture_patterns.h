@@ -32,9 +32,10 @@ std::array<PreparedMaterial::ScreenWindow, 2> ScreenWindows(std::uint32_t seed);
 std::uint8_t LabelFaces(std::uint32_t seed);
 
 // Runs a per-point pattern over n points (u[k], v[k]) of one face into
-// out[k] (EvaluateTextureN). Instantiated next to each pattern (the *N
-// functions below), so the pattern inlines into the loop: no call per
-// pixel, and the per-material loads are hoisted.
+// out[k] (EvaluateTextureN). Each texture's file keeps its per-point
+// pattern internal and exports only the loop (the *N functions below), so
+// the pattern inlines into it: no call per pixel, and the per-material
+// loads are hoisted.
 template <class Pattern>
 void Sweep(const Pattern& pattern, const PreparedMaterial& p, FaceCoords c, const float* u, const float* v, int n,
            SurfaceSample* out) {
@@ -50,33 +51,20 @@ void Sweep(const Pattern& pattern, const PreparedMaterial& p, FaceCoords c, cons
 }
 
 // Surfaces (textures_surfaces.cpp).
-Rgb Paint(const PreparedMaterial& p, const FaceCoords& c);
 void PaintN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Wood(const PreparedMaterial& p, const FaceCoords& c);
 void WoodN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Fabric(const PreparedMaterial& p, const FaceCoords& c);
 void FabricN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Carpet(const PreparedMaterial& p, const FaceCoords& c);
 void CarpetN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Ceiling(const PreparedMaterial& p, const FaceCoords& c);
 void CeilingN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Metal(const PreparedMaterial& p, const FaceCoords& c);
 void MetalN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Skin(const PreparedMaterial& p, const FaceCoords& c);
 void SkinN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
 
 // Objects (textures_objects.cpp).
-Rgb Books(const PreparedMaterial& p, const FaceCoords& c);
 void BooksN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Poster(const PreparedMaterial& p, const FaceCoords& c);
 void PosterN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-SurfaceSample Window(const PreparedMaterial& p, const FaceCoords& c);
 void WindowN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Screen(const PreparedMaterial& p, const FaceCoords& c);
 void ScreenN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Foliage(const PreparedMaterial& p, const FaceCoords& c);
 void FoliageN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
-Rgb Cardboard(const PreparedMaterial& p, const FaceCoords& c);
 void CardboardN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
 
 }  // namespace evermap::sim::render::patterns

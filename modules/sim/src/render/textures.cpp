@@ -53,24 +53,8 @@ PreparedMaterial PrepareMaterial(const Material& material) {
 }
 
 SurfaceSample EvaluateTexture(const PreparedMaterial& m, const FaceCoords& c) {
-  using namespace patterns;
   SurfaceSample s;
-  switch (m.m.texture) {
-    case Texture::kPlain: s.albedo = m.m.albedo; break;
-    case Texture::kPaint: s.albedo = Paint(m, c); break;
-    case Texture::kWood: s.albedo = Wood(m, c); break;
-    case Texture::kFabric: s.albedo = Fabric(m, c); break;
-    case Texture::kCarpet: s.albedo = Carpet(m, c); break;
-    case Texture::kCeiling: s.albedo = Ceiling(m, c); break;
-    case Texture::kBooks: s.albedo = Books(m, c); break;
-    case Texture::kPoster: s.albedo = Poster(m, c); break;
-    case Texture::kWindow: s = Window(m, c); break;
-    case Texture::kMetal: s.albedo = Metal(m, c); break;
-    case Texture::kScreen: s.albedo = Screen(m, c); break;
-    case Texture::kFoliage: s.albedo = Foliage(m, c); break;
-    case Texture::kSkin: s.albedo = Skin(m, c); break;
-    case Texture::kCardboard: s.albedo = Cardboard(m, c); break;
-  }
+  EvaluateTextureN(m, c, &c.u, &c.v, 1, &s);
   return s;
 }
 

@@ -22,6 +22,7 @@ constexpr float kLeafReach = 0.046f;
 
 }  // namespace
 
+
 std::uint32_t PosterSeed(std::uint32_t seed) { return Mix32(seed + 0x9057e2U); }
 
 Rgb PosterBackground(const Material& m) {
@@ -51,6 +52,8 @@ std::uint8_t LabelFaces(std::uint32_t seed) {
   }
   return bits;
 }
+
+namespace {
 
 // Books: shelf levels of 38 cm, each a 2.5 cm board (the albedo, wood) then
 // a row of spines 1.5..7.5 cm wide, 20..32 cm tall, palette colours with a
@@ -214,30 +217,31 @@ Rgb Cardboard(const PreparedMaterial& p, const FaceCoords& c) {
   return a;
 }
 
-// The patterns over n points of a face (see Sweep); flatten: the pattern
-// inlines into the loop even where it is too large for the inliner.
-[[gnu::flatten]] void BooksN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+}  // namespace
+
+// The patterns over n points of a face (see Sweep).
+void BooksN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Books(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void PosterN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void PosterN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Poster(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void WindowN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void WindowN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Window(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void ScreenN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void ScreenN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Screen(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void FoliageN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void FoliageN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Foliage(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void CardboardN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void CardboardN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Cardboard(q, f); }, p, c, u, v, n, out);
 }
 

@@ -10,6 +10,8 @@ bool IsSide(const FaceCoords& c) { return c.face != kFaceTop && c.face != kFaceB
 
 }  // namespace
 
+namespace {
+
 // Paint: low-frequency blotches (value noise, 0.5 m lattice) plus sparse
 // crisp scuffs and marks in the lower 1.3 m of walls.
 Rgb Paint(const PreparedMaterial& p, const FaceCoords& c) {
@@ -119,34 +121,35 @@ Rgb Skin(const PreparedMaterial& p, const FaceCoords& c) {
   return p.m.albedo * (0.92f + 0.12f * ValueNoiseMixed(p.seed_mix, c.u * (1.0f / 0.1f), c.v * (1.0f / 0.1f)));
 }
 
-// The patterns over n points of a face (see Sweep); flatten: the pattern
-// inlines into the loop even where it is too large for the inliner.
-[[gnu::flatten]] void PaintN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+}  // namespace
+
+// The patterns over n points of a face (see Sweep).
+void PaintN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Paint(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void WoodN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void WoodN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Wood(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void FabricN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void FabricN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Fabric(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void CarpetN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void CarpetN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Carpet(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void CeilingN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void CeilingN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Ceiling(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void MetalN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void MetalN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Metal(q, f); }, p, c, u, v, n, out);
 }
-[[gnu::flatten]] void SkinN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-                          SurfaceSample* out) {
+void SkinN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Skin(q, f); }, p, c, u, v, n, out);
 }
 
