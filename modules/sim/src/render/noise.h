@@ -42,7 +42,11 @@ inline std::uint32_t Hash(std::uint32_t seed, std::int32_t a, std::int32_t b, st
 }
 
 // Uniform in [0, 1) from the top 24 bits of a hash.
-inline float Unit(std::uint32_t h) { return static_cast<float>(h >> 8) * (1.0f / 16777216.0f); }
+// (Through int32, exact below 2^24: converts in one instruction, also in
+// vectorised loops.)
+inline float Unit(std::uint32_t h) {
+  return static_cast<float>(static_cast<std::int32_t>(h >> 8)) * (1.0f / 16777216.0f);
+}
 
 // A second, independent uniform from the same hash.
 inline float Unit2(std::uint32_t h) { return Unit(Mix32(h ^ 0x5bd1e995U)); }

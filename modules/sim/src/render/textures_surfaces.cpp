@@ -8,6 +8,9 @@ namespace {
 
 bool IsSide(const FaceCoords& c) { return c.face != kFaceTop && c.face != kFaceBottom; }
 
+// Points per pass of the branch-free loops (a packet tile).
+constexpr int kChunk = 16;
+
 }  // namespace
 
 namespace {
@@ -63,31 +66,9 @@ Rgb Fabric(const PreparedMaterial& p, const FaceCoords& c) {
   return a;
 }
 
-// Carpet: 50 cm tiles with per-tile tone and alternating pile direction
-// stripes, dark tile joints, sparse 2-3 cm speckles.
-Rgb Carpet(const PreparedMaterial& p, const FaceCoords& c) {
-  const Material& m = p.m;
-  constexpr float tile = 0.5f;
-  const std::int32_t tu = FloorInt(c.u * (1.0f / tile)), tv = FloorInt(c.v * (1.0f / tile));
-  const float lu = c.u - static_cast<float>(tu) * tile, lv = c.v - static_cast<float>(tv) * tile;
-  const std::uint32_t h = HashMixed(p.seed_mix, tu, tv);
-  Rgb a = m.albedo * (0.88f + 0.24f * Unit(h));
-  const float along = ((tu + tv) & 1) ? lu : lv;
-  const float stripe = along * (1.0f / 0.05f);
-  if (stripe - Floor(stripe) < 0.5f) a *= 0.93f;
-  constexpr float sp = 0.04f;
-  const std::int32_t su = FloorInt(c.u * (1.0f / sp)), sv = FloorInt(c.v * (1.0f / sp));
-  const std::uint32_t hs = HashMixed(p.aux_mix, su, sv);  // seed + 7
-  if (Unit(hs) < 0.12f) {
-    const float du = c.u - (static_cast<float>(su) + 0.5f) * sp, dv = c.v - (static_cast<float>(sv) + 0.5f) * sp;
-    if (du * du + dv * dv < 0.012f * 0.012f) a *= (Unit2(hs) < 0.5f) ? 0.7f : 1.3f;
-  }
-  if (lu < 0.012f || lv < 0.012f) a *= 0.65f;
-  return a;
-}
-
 // Ceiling: 60 cm tiles, 2 cm grey grid, some tiles are white lamp panels
-// with a frame, a faint per-tile tone on the rest.
+// with a frame, a faint per-tile tone on the rest. (Branches: a
+// branch-free version does not vectorise and is slower.)
 Rgb Ceiling(const PreparedMaterial& p, const FaceCoords& c) {
   const Material& m = p.m;
   constexpr float tile = 0.6f;
@@ -123,7 +104,43 @@ Rgb Skin(const PreparedMaterial& p, const FaceCoords& c) {
 
 }  // namespace
 
-// The patterns over n points of a face (see Sweep).
+// Carpet: 50 cm tiles with per-tile tone and alternating pile direction
+// stripes, dark tile joints, sparse 2-3 cm speckles.
+// Carpet covers the most pixels, so its loop is written without branches
+// (every lane computes every term and selects) and vectorises. A factor of
+// 1 where a branch would not multiply keeps the values exact.
+void CarpetN(const PreparedMaterial& p, const FaceCoords&, const float* u, const float* v, int n,
+             SurfaceSample* out) {
+  constexpr float tile = 0.5f, sp = 0.04f;
+  const Rgb albedo = p.m.albedo;
+  const std::uint32_t seed = p.seed_mix, speck_seed = p.aux_mix;  // aux: seed + 7
+  for (int k0 = 0; k0 < n; k0 += kChunk) {
+    const int m = std::min(kChunk, n - k0);
+    float r[kChunk], g[kChunk], b[kChunk];
+    for (int k = 0; k < m; ++k) {
+      const float cu = u[k0 + k], cv = v[k0 + k];
+      const std::int32_t tu = FloorInt(cu * (1.0f / tile)), tv = FloorInt(cv * (1.0f / tile));
+      const float lu = cu - static_cast<float>(tu) * tile, lv = cv - static_cast<float>(tv) * tile;
+      const std::uint32_t h = HashMixed(seed, tu, tv);
+      const float tone = 0.88f + 0.24f * Unit(h);
+      const float along = ((tu + tv) & 1) ? lu : lv;
+      const float stripe = along * (1.0f / 0.05f);
+      const float pile = stripe - Floor(stripe) < 0.5f ? 0.93f : 1.0f;
+      const std::int32_t su = FloorInt(cu * (1.0f / sp)), sv = FloorInt(cv * (1.0f / sp));
+      const std::uint32_t hs = HashMixed(speck_seed, su, sv);
+      const float du = cu - (static_cast<float>(su) + 0.5f) * sp, dv = cv - (static_cast<float>(sv) + 0.5f) * sp;
+      const bool speck = Unit(hs) < 0.12f && du * du + dv * dv < 0.012f * 0.012f;
+      const float speckle = speck ? (Unit2(hs) < 0.5f ? 0.7f : 1.3f) : 1.0f;
+      const float joint = (lu < 0.012f || lv < 0.012f) ? 0.65f : 1.0f;
+      r[k] = albedo.x() * tone * pile * speckle * joint;
+      g[k] = albedo.y() * tone * pile * speckle * joint;
+      b[k] = albedo.z() * tone * pile * speckle * joint;
+    }
+    for (int k = 0; k < m; ++k) out[k0 + k] = SurfaceSample{Rgb(r[k], g[k], b[k]), false};
+  }
+}
+
+// The other patterns over n points of a face (see Sweep).
 void PaintN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Paint(q, f); }, p, c, u, v, n, out);
@@ -136,12 +153,8 @@ void FabricN(const PreparedMaterial& p, const FaceCoords& c, const float* u, con
            SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Fabric(q, f); }, p, c, u, v, n, out);
 }
-void CarpetN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-           SurfaceSample* out) {
-  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Carpet(q, f); }, p, c, u, v, n, out);
-}
 void CeilingN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
-           SurfaceSample* out) {
+              SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Ceiling(q, f); }, p, c, u, v, n, out);
 }
 void MetalN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
