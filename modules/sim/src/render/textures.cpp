@@ -1,35 +1,8 @@
 #include "render/textures.h"
 
-#include <array>
-
 #include "render/texture_patterns.h"
 
 namespace evermap::sim::render {
-
-namespace patterns {
-
-Rgb PaletteColour(std::uint32_t h) {
-  static constexpr std::array<std::array<float, 3>, 14> kPalette = {{
-      {0.60f, 0.05f, 0.04f},  // red
-      {0.04f, 0.12f, 0.45f},  // blue
-      {0.05f, 0.32f, 0.08f},  // green
-      {0.75f, 0.55f, 0.05f},  // ochre
-      {0.02f, 0.02f, 0.02f},  // black
-      {0.80f, 0.78f, 0.70f},  // cream
-      {0.35f, 0.06f, 0.30f},  // purple
-      {0.70f, 0.25f, 0.02f},  // orange
-      {0.04f, 0.30f, 0.35f},  // teal
-      {0.25f, 0.12f, 0.05f},  // brown
-      {0.45f, 0.45f, 0.48f},  // grey
-      {0.85f, 0.70f, 0.10f},  // yellow
-      {0.12f, 0.05f, 0.02f},  // dark brown
-      {0.55f, 0.30f, 0.35f},  // rose
-  }};
-  const auto& p = kPalette[h % kPalette.size()];
-  return {p[0], p[1], p[2]};
-}
-
-}  // namespace patterns
 
 PreparedMaterial PrepareMaterial(const Material& material) {
   using namespace patterns;

@@ -72,14 +72,13 @@ Rgb Books(const PreparedMaterial& p, const FaceCoords& c) {
   const float book_h = 0.2f + 0.12f * Unit2(h);
   const float y = lv - board;
   if (Unit(h) < 0.07f || y > book_h) return Rgb(0.03f, 0.025f, 0.02f);
-  const Rgb spine = PaletteColour(Mix32(h)) * (0.65f + 0.35f * Unit(Mix32(h + 9U)));
   const std::uint32_t ht = Mix32(h + 3U);
   const float bar0 = book_h * (0.55f + 0.2f * Unit(ht));
   if (y > bar0 && y < bar0 + 0.035f) {
     return (ht & 1U) ? Rgb(0.02f, 0.02f, 0.02f) : Rgb(0.85f, 0.8f, 0.6f);
   }
   if (((ht >> 1) & 3U) == 0 && y > 0.03f && y < 0.045f) return Rgb(0.8f, 0.7f, 0.2f);
-  return spine;
+  return PaletteColour(Mix32(h)) * (0.65f + 0.35f * Unit(Mix32(h + 9U)));  // the spine
 }
 
 // Posters: a seed-dependent background and a grid of cells (pattern_scale_m,
