@@ -49,6 +49,18 @@ class LightMap {
       cell[k] = j * g.nu + i;
     }
     const float* samples = samples_.data() + g.offset;
+    bool one_cell = true;  // usual: the grid step is 0.5 m, a tile a few cm
+    for (int k = 1; k < kN; ++k) one_cell &= cell[k] == cell[0];
+    if (one_cell) {  // the 4 samples once, and a loop that vectorises
+      const float* row = samples + cell[0];
+      const float s00 = row[0], s10 = row[1], s01 = row[g.nu], s11 = row[g.nu + 1];
+      for (int k = 0; k < kN; ++k) {
+        const float a = s00 + (s10 - s00) * fx[k];
+        const float b = s01 + (s11 - s01) * fx[k];
+        out[k] = a + (b - a) * fy[k];
+      }
+      return;
+    }
     for (int k = 0; k < kN; ++k) {
       const float* row = samples + cell[k];
       const float a = row[0] + (row[1] - row[0]) * fx[k];
