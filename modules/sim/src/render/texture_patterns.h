@@ -3,7 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <type_traits>
 
 #include "render/noise.h"
 #include "render/textures.h"
@@ -11,7 +13,27 @@
 namespace evermap::sim::render::patterns {
 
 // A saturated, varied palette (linear RGB) for books, posters and labels.
-Rgb PaletteColour(std::uint32_t h);
+// Inline: looked up per pixel of books and posters.
+inline Rgb PaletteColour(std::uint32_t h) {
+  static constexpr std::array<std::array<float, 3>, 14> kPalette = {{
+      {0.60f, 0.05f, 0.04f},  // red
+      {0.04f, 0.12f, 0.45f},  // blue
+      {0.05f, 0.32f, 0.08f},  // green
+      {0.75f, 0.55f, 0.05f},  // ochre
+      {0.02f, 0.02f, 0.02f},  // black
+      {0.80f, 0.78f, 0.70f},  // cream
+      {0.35f, 0.06f, 0.30f},  // purple
+      {0.70f, 0.25f, 0.02f},  // orange
+      {0.04f, 0.30f, 0.35f},  // teal
+      {0.25f, 0.12f, 0.05f},  // brown
+      {0.45f, 0.45f, 0.48f},  // grey
+      {0.85f, 0.70f, 0.10f},  // yellow
+      {0.12f, 0.05f, 0.02f},  // dark brown
+      {0.55f, 0.30f, 0.35f},  // rose
+  }};
+  const auto& p = kPalette[h % kPalette.size()];
+  return {p[0], p[1], p[2]};
+}
 
 inline float Clamp01(float x) { return std::min(1.0f, std::max(0.0f, x)); }
 
@@ -23,21 +45,46 @@ inline bool InEllipse(float du, float dv, float ru, float rv) {
   return (du * du) / (ru * ru) + (dv * dv) / (rv * rv) < 1.0f;
 }
 
+// The per-material parts of PrepareMaterial() (textures_objects.cpp).
+std::uint32_t PosterSeed(std::uint32_t seed);
+Rgb PosterBackground(const Material& m);
+std::array<PreparedMaterial::ScreenWindow, 2> ScreenWindows(std::uint32_t seed);
+std::uint8_t LabelFaces(std::uint32_t seed);
+
+// Runs a per-point pattern over n points (u[k], v[k]) of one face into
+// out[k] (EvaluateTextureN). Each texture's file keeps its per-point
+// pattern internal and exports only the loop (the *N functions below), so
+// the pattern inlines into it: no call per pixel, and the per-material
+// loads are hoisted.
+template <class Pattern>
+void Sweep(const Pattern& pattern, const PreparedMaterial& p, FaceCoords c, const float* u, const float* v, int n,
+           SurfaceSample* out) {
+  for (int k = 0; k < n; ++k) {
+    c.u = u[k];
+    c.v = v[k];
+    if constexpr (std::is_same_v<decltype(pattern(p, c)), SurfaceSample>) {
+      out[k] = pattern(p, c);
+    } else {
+      out[k] = SurfaceSample{pattern(p, c), false};
+    }
+  }
+}
+
 // Surfaces (textures_surfaces.cpp).
-Rgb Paint(const Material& m, const FaceCoords& c);
-Rgb Wood(const Material& m, const FaceCoords& c);
-Rgb Fabric(const Material& m, const FaceCoords& c);
-Rgb Carpet(const Material& m, const FaceCoords& c);
-Rgb Ceiling(const Material& m, const FaceCoords& c);
-Rgb Metal(const Material& m, const FaceCoords& c);
-Rgb Skin(const Material& m, const FaceCoords& c);
+void PaintN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void WoodN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void FabricN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void CarpetN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void CeilingN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void MetalN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void SkinN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
 
 // Objects (textures_objects.cpp).
-Rgb Books(const Material& m, const FaceCoords& c);
-Rgb Poster(const Material& m, const FaceCoords& c);
-SurfaceSample Window(const Material& m, const FaceCoords& c);
-Rgb Screen(const Material& m, const FaceCoords& c);
-Rgb Foliage(const Material& m, const FaceCoords& c);
-Rgb Cardboard(const Material& m, const FaceCoords& c);
+void BooksN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void PosterN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void WindowN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void ScreenN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void FoliageN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
+void CardboardN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
 
 }  // namespace evermap::sim::render::patterns
