@@ -235,9 +235,76 @@ void ScreenN(const PreparedMaterial& p, const FaceCoords& c, const float* u, con
            SurfaceSample* out) {
   Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Screen(q, f); }, p, c, u, v, n, out);
 }
+// Foliage over a tile: its points nearly always lie in one or two 6 cm
+// cells, so the leaves of their neighbourhoods (hash, centre; direction
+// when first needed) are computed once into a table and each point runs the same tests as
+// Foliage() on it. Same arithmetic, so the same pixels.
 void FoliageN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
-  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Foliage(q, f); }, p, c, u, v, n, out);
+  constexpr float cell = 0.06f;
+  constexpr int kMaxSide = 5;  // table of up to 5 x 5 cells (points in 3 x 3 cells)
+  struct Leaf {
+    std::uint32_t h;
+    float cu, cv, ca, sa;
+    bool has_direction;
+  };
+  std::int32_t cells_u[16], cells_v[16];
+  if (n <= 0 || n > 16) {
+    Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Foliage(q, f); }, p, c, u, v, n, out);
+    return;
+  }
+  std::int32_t u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;
+  for (int k = 0; k < n; ++k) {
+    cells_u[k] = FloorInt(u[k] / cell);
+    cells_v[k] = FloorInt(v[k] / cell);
+    u_lo = k == 0 ? cells_u[k] : std::min(u_lo, cells_u[k]);
+    u_hi = k == 0 ? cells_u[k] : std::max(u_hi, cells_u[k]);
+    v_lo = k == 0 ? cells_v[k] : std::min(v_lo, cells_v[k]);
+    v_hi = k == 0 ? cells_v[k] : std::max(v_hi, cells_v[k]);
+  }
+  if (u_hi - u_lo + 3 > kMaxSide || v_hi - v_lo + 3 > kMaxSide) {
+    Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Foliage(q, f); }, p, c, u, v, n, out);
+    return;
+  }
+  const std::int32_t iu0 = u_lo - 1, iv0 = v_lo - 1;
+  const int side_u = u_hi - u_lo + 3, side_v = v_hi - v_lo + 3;
+  Leaf leaves[kMaxSide * kMaxSide];
+  for (int b = 0; b < side_v; ++b) {
+    for (int a = 0; a < side_u; ++a) {
+      Leaf& l = leaves[b * kMaxSide + a];
+      l.h = HashMixed(p.seed_mix, iu0 + a, iv0 + b);
+      l.cu = (static_cast<float>(iu0 + a) + Unit(l.h)) * cell;
+      l.cv = (static_cast<float>(iv0 + b) + Unit2(l.h)) * cell;
+      l.has_direction = false;
+    }
+  }
+  const Rgb gap(0.02f, 0.05f, 0.015f);
+  for (int k = 0; k < n; ++k) {
+    const float pu_k = u[k], pv_k = v[k];
+    const int a0 = cells_u[k] - 1 - iu0, b0 = cells_v[k] - 1 - iv0;
+    std::uint32_t best = 0;
+    for (int b = b0; b <= b0 + 2; ++b) {
+      for (int a = a0; a <= a0 + 2; ++a) {
+        Leaf& l = leaves[b * kMaxSide + a];
+        if (l.h <= best) continue;
+        const float du = pu_k - l.cu;
+        if (std::fabs(du) >= kLeafReach) continue;
+        const float dv = pv_k - l.cv;
+        if (std::fabs(dv) >= kLeafReach) continue;
+        if (!l.has_direction) {  // leaf direction: a hashed unit vector
+          const std::uint32_t hd = Mix32(l.h);
+          const float dx = Unit(hd) - 0.5f, dy = Unit2(hd) - 0.5f;
+          const float inv = 1.0f / std::sqrt(dx * dx + dy * dy + 1e-6f);
+          l.ca = dx * inv;
+          l.sa = dy * inv;
+          l.has_direction = true;
+        }
+        const float pu = l.ca * du + l.sa * dv, pv = -l.sa * du + l.ca * dv;
+        if (InEllipse(pu, pv, 0.045f, 0.018f)) best = l.h;
+      }
+    }
+    out[k] = SurfaceSample{best == 0 ? gap : Rgb(p.m.albedo * (0.55f + 0.6f * Unit(Mix32(best + 1U)))), false};
+  }
 }
 void CardboardN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
