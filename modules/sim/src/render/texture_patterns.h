@@ -70,6 +70,36 @@ void Sweep(const Pattern& pattern, const PreparedMaterial& p, FaceCoords c, cons
   }
 }
 
+// Values keyed by a lattice cell (a, b), remembered over one tile's points:
+// a tile spans a few cm, so its points share a handful of cells (book,
+// ceiling tile, ...) and each cell's hashes are computed once. Up to N cells
+// are kept; further ones are computed on every call. make(a, b) must be a
+// pure function of the cell, so the values do not depend on the memo.
+template <class V, int N>
+class CellMemo {
+ public:
+  template <class Make>
+  V Get(std::int32_t a, std::int32_t b, const Make& make) {
+    for (int j = 0; j < count_; ++j) {
+      if (a_[j] == a && b_[j] == b) return values_[j];
+    }
+    const V value = make(a, b);
+    if (count_ < N) {
+      a_[count_] = a;
+      b_[count_] = b;
+      values_[count_] = value;
+      ++count_;
+    }
+    return value;
+  }
+
+ private:
+  int count_ = 0;
+  std::int32_t a_[N];
+  std::int32_t b_[N];
+  V values_[N];
+};
+
 // Surfaces (textures_surfaces.cpp).
 void PaintN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
 void WoodN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);

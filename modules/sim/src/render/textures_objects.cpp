@@ -58,27 +58,47 @@ namespace {
 // Books: shelf levels of 38 cm, each a 2.5 cm board (the albedo, wood) then
 // a row of spines 1.5..7.5 cm wide, 20..32 cm tall, palette colours with a
 // dark or light title bar; gaps and the space above are the dark shelf back.
-Rgb Books(const PreparedMaterial& p, const FaceCoords& c) {
+// Per book (level, i), all from its hash:
+struct Book {
+  float height;     // spine height above the board
+  bool gap;         // no book here
+  float bar0;       // bottom of the title bar
+  Rgb bar;          // title bar colour
+  bool band;        // a gold band low on the spine
+  Rgb spine;
+};
+
+Book MakeBook(const PreparedMaterial& p, std::int32_t level, std::int32_t i) {
+  Book b;
+  const std::uint32_t h = HashMixed(p.aux_mix, level, i);  // seed ^ 0xb00c
+  b.height = 0.2f + 0.12f * Unit2(h);
+  b.gap = Unit(h) < 0.07f;
+  const std::uint32_t ht = Mix32(h + 3U);
+  b.bar0 = b.height * (0.55f + 0.2f * Unit(ht));
+  b.bar = (ht & 1U) ? Rgb(0.02f, 0.02f, 0.02f) : Rgb(0.85f, 0.8f, 0.6f);
+  b.band = ((ht >> 1) & 3U) == 0;
+  b.spine = PaletteColour(Mix32(h)) * (0.65f + 0.35f * Unit(Mix32(h + 9U)));
+  return b;
+}
+
+// One point; boundaries and books come through the tile's memos.
+template <class Boundaries, class Books>
+Rgb BookAt(const PreparedMaterial& p, const FaceCoords& c, Boundaries& boundaries, Books& books) {
   const Material& m = p.m;
-  if (!IsLargeSide(c)) return m.albedo;
   constexpr float level_h = 0.38f, board = 0.025f;
   const std::int32_t level = FloorInt(c.v * (1.0f / level_h));
   const float lv = c.v - static_cast<float>(level) * level_h;
   if (lv < board || c.u < 0.02f || c.u > c.width - 0.02f) return m.albedo;
+  const auto boundary = [&](std::int32_t l, std::int32_t j) { return BookBoundary(p.seed_mix, l, j); };
   std::int32_t i = FloorInt(c.u * (1.0f / 0.045f));
-  if (c.u < BookBoundary(p.seed_mix, level, i)) --i;
-  else if (c.u >= BookBoundary(p.seed_mix, level, i + 1)) ++i;
-  const std::uint32_t h = HashMixed(p.aux_mix, level, i);  // seed ^ 0xb00c
-  const float book_h = 0.2f + 0.12f * Unit2(h);
+  if (c.u < boundaries.Get(level, i, boundary)) --i;
+  else if (c.u >= boundaries.Get(level, i + 1, boundary)) ++i;
+  const Book b = books.Get(level, i, [&](std::int32_t l, std::int32_t j) { return MakeBook(p, l, j); });
   const float y = lv - board;
-  if (Unit(h) < 0.07f || y > book_h) return Rgb(0.03f, 0.025f, 0.02f);
-  const std::uint32_t ht = Mix32(h + 3U);
-  const float bar0 = book_h * (0.55f + 0.2f * Unit(ht));
-  if (y > bar0 && y < bar0 + 0.035f) {
-    return (ht & 1U) ? Rgb(0.02f, 0.02f, 0.02f) : Rgb(0.85f, 0.8f, 0.6f);
-  }
-  if (((ht >> 1) & 3U) == 0 && y > 0.03f && y < 0.045f) return Rgb(0.8f, 0.7f, 0.2f);
-  return PaletteColour(Mix32(h)) * (0.65f + 0.35f * Unit(Mix32(h + 9U)));  // the spine
+  if (b.gap || y > b.height) return Rgb(0.03f, 0.025f, 0.02f);
+  if (y > b.bar0 && y < b.bar0 + 0.035f) return b.bar;
+  if (b.band && y > 0.03f && y < 0.045f) return Rgb(0.8f, 0.7f, 0.2f);
+  return b.spine;
 }
 
 // Posters: a seed-dependent background and a grid of cells (pattern_scale_m,
@@ -219,9 +239,21 @@ Rgb Cardboard(const PreparedMaterial& p, const FaceCoords& c) {
 }  // namespace
 
 // The patterns over n points of a face (see Sweep).
+// Books over a tile: the boundaries and books of its points are hashed once.
 void BooksN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
-  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Books(q, f); }, p, c, u, v, n, out);
+  if (!IsLargeSide(c)) {
+    for (int k = 0; k < n; ++k) out[k] = SurfaceSample{p.m.albedo, false};
+    return;
+  }
+  CellMemo<float, 8> boundaries;
+  CellMemo<Book, 6> books;
+  FaceCoords f = c;
+  for (int k = 0; k < n; ++k) {
+    f.u = u[k];
+    f.v = v[k];
+    out[k] = SurfaceSample{BookAt(p, f, boundaries, books), false};
+  }
 }
 void PosterN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
@@ -237,8 +269,8 @@ void ScreenN(const PreparedMaterial& p, const FaceCoords& c, const float* u, con
 }
 // Foliage over a tile: its points nearly always lie in one or two 6 cm
 // cells, so the leaves of their neighbourhoods (hash, centre; direction
-// when first needed) are computed once into a table and each point runs the same tests as
-// Foliage() on it. Same arithmetic, so the same pixels.
+// when first needed) are computed once into a table and each point runs
+// the same tests as Foliage() on it. Same arithmetic, so the same pixels.
 void FoliageN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
   constexpr float cell = 0.06f;
