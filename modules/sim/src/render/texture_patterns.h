@@ -100,6 +100,26 @@ class CellMemo {
   V values_[N];
 };
 
+// ValueNoiseMixed (noise.h) with the lattice corners' hashes remembered over
+// a tile: the same arithmetic, so the same values.
+struct NoiseCorners {
+  float a, b, c, d;
+};
+using NoiseMemo = CellMemo<NoiseCorners, 4>;
+
+inline float ValueNoiseMemo(NoiseMemo& memo, std::uint32_t ms, float x, float y) {
+  const std::int32_t ix = FloorInt(x);
+  const std::int32_t iy = FloorInt(y);
+  const float fx = Smooth(x - static_cast<float>(ix));
+  const float fy = Smooth(y - static_cast<float>(iy));
+  const NoiseCorners q = memo.Get(ix, iy, [ms](std::int32_t i, std::int32_t j) {
+    return NoiseCorners{Unit(HashMixed(ms, i, j)), Unit(HashMixed(ms, i + 1, j)), Unit(HashMixed(ms, i, j + 1)),
+                        Unit(HashMixed(ms, i + 1, j + 1))};
+  });
+  const float ab = q.a + (q.b - q.a) * fx;
+  return ab + ((q.c + (q.d - q.c) * fx) - ab) * fy;
+}
+
 // Surfaces (textures_surfaces.cpp).
 void PaintN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
 void WoodN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);

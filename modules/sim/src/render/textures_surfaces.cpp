@@ -17,20 +17,32 @@ namespace {
 
 // Paint: low-frequency blotches (value noise, 0.5 m lattice) plus sparse
 // crisp scuffs and marks in the lower 1.3 m of walls.
-Rgb Paint(const PreparedMaterial& p, const FaceCoords& c) {
+// The scuff of a 45 x 30 cm cell, if it has one.
+struct Scuff {
+  bool present;
+  float ou, ov, ru, rv;
+};
+using ScuffMemo = CellMemo<Scuff, 4>;
+
+Rgb Paint(const PreparedMaterial& p, const FaceCoords& c, NoiseMemo& noise, ScuffMemo& scuffs) {
   const Material& m = p.m;
-  const float blotch = ValueNoiseMixed(p.seed_mix, c.u * (1.0f / 0.5f), c.v * (1.0f / 0.5f));
+  const float blotch = ValueNoiseMemo(noise, p.seed_mix, c.u * (1.0f / 0.5f), c.v * (1.0f / 0.5f));
   Rgb a = m.albedo * (0.88f + 0.2f * blotch);
   constexpr float cu = 0.45f, cv = 0.3f;
+  if (c.v >= 1.3f) return a;
   const std::int32_t iu = FloorInt(c.u * (1.0f / cu)), iv = FloorInt(c.v * (1.0f / cv));
-  const std::uint32_t h = HashMixed(p.aux_mix, iu, iv);  // seed ^ 0xa11ce
-  if (c.v < 1.3f && Unit(h) < 0.14f) {
-    const float ou = (static_cast<float>(iu) + 0.25f + 0.5f * Unit2(h)) * cu;
-    const float ov = (static_cast<float>(iv) + 0.3f + 0.4f * Unit(Mix32(h))) * cv;
-    const float ru = 0.04f + 0.1f * Unit(Mix32(h + 1U));
-    const float rv = 0.012f + 0.02f * Unit(Mix32(h + 2U));
-    if (InEllipse(c.u - ou, c.v - ov, ru, rv)) a *= 0.72f;
-  }
+  const Scuff s = scuffs.Get(iu, iv, [&p](std::int32_t i, std::int32_t j) {
+    const std::uint32_t h = HashMixed(p.aux_mix, i, j);  // seed ^ 0xa11ce
+    Scuff out{Unit(h) < 0.14f, 0.0f, 0.0f, 0.0f, 0.0f};
+    if (out.present) {
+      out.ou = (static_cast<float>(i) + 0.25f + 0.5f * Unit2(h)) * cu;
+      out.ov = (static_cast<float>(j) + 0.3f + 0.4f * Unit(Mix32(h))) * cv;
+      out.ru = 0.04f + 0.1f * Unit(Mix32(h + 1U));
+      out.rv = 0.012f + 0.02f * Unit(Mix32(h + 2U));
+    }
+    return out;
+  });
+  if (s.present && InEllipse(c.u - s.ou, c.v - s.ov, s.ru, s.rv)) a *= 0.72f;
   return a;
 }
 
@@ -53,13 +65,13 @@ Rgb Wood(const PreparedMaterial& p, const FaceCoords& c) {
 
 // Fabric: a low-contrast weave of >= 1.5 cm period, mottled, with stitched
 // panel seams every ~25 cm.
-Rgb Fabric(const PreparedMaterial& p, const FaceCoords& c) {
+Rgb Fabric(const PreparedMaterial& p, const FaceCoords& c, NoiseMemo& noise) {
   const Material& m = p.m;
   const float period = std::max(0.015f, 0.2f * m.pattern_scale_m);
   const std::int32_t iu = FloorInt(c.u / period), iv = FloorInt(c.v / period);
   const bool warp_up = ((iu + iv) & 1) == 0;
   Rgb a = m.albedo * (warp_up ? 1.0f : 0.9f);
-  a *= 0.9f + 0.2f * ValueNoiseMixed(p.seed_mix, c.u * (1.0f / 0.2f), c.v * (1.0f / 0.2f));
+  a *= 0.9f + 0.2f * ValueNoiseMemo(noise, p.seed_mix, c.u * (1.0f / 0.2f), c.v * (1.0f / 0.2f));
   constexpr float seam = 0.25f;
   const float su = c.u - Floor(c.u * (1.0f / seam)) * seam;
   if (su < 0.008f) a *= 0.6f;
@@ -68,19 +80,29 @@ Rgb Fabric(const PreparedMaterial& p, const FaceCoords& c) {
 
 // Ceiling: 60 cm tiles, 2 cm grey grid, some tiles are white lamp panels
 // with a frame, a faint per-tile tone on the rest. (Branches: a
-// branch-free version does not vectorise and is slower.)
-Rgb Ceiling(const PreparedMaterial& p, const FaceCoords& c) {
+// branch-free version does not vectorise and is slower.) A tile's points
+// share one or two ceiling tiles: their hashes come through a memo.
+// A ceiling tile: a lamp panel, or plain with its tone.
+struct CeilingTile {
+  bool lamp;
+  Rgb tone;
+};
+
+Rgb Ceiling(const PreparedMaterial& p, const FaceCoords& c, CellMemo<CeilingTile, 4>& tiles) {
   const Material& m = p.m;
   constexpr float tile = 0.6f;
   const std::int32_t tu = FloorInt(c.u * (1.0f / tile)), tv = FloorInt(c.v * (1.0f / tile));
   const float lu = c.u - static_cast<float>(tu) * tile, lv = c.v - static_cast<float>(tv) * tile;
   if (lu < 0.02f || lv < 0.02f) return m.albedo * 0.55f;
-  const std::uint32_t h = HashMixed(p.seed_mix, tu, tv);
-  if (Unit(h) < 0.12f) {
+  const CeilingTile t = tiles.Get(tu, tv, [&p](std::int32_t i, std::int32_t j) {
+    const std::uint32_t h = HashMixed(p.seed_mix, i, j);
+    return CeilingTile{Unit(h) < 0.12f, p.m.albedo * (0.92f + 0.08f * Unit2(h))};
+  });
+  if (t.lamp) {
     if (lu < 0.06f || lv < 0.06f || lu > tile - 0.04f || lv > tile - 0.04f) return m.albedo * 0.8f;
     return {1.0f, 1.0f, 0.97f};
   }
-  return m.albedo * (0.92f + 0.08f * Unit2(h));
+  return t.tone;
 }
 
 // Metal: brushed streaks; tall side faces get drawer seams every 30 cm with
@@ -98,8 +120,8 @@ Rgb Metal(const PreparedMaterial& p, const FaceCoords& c) {
   return a;
 }
 
-Rgb Skin(const PreparedMaterial& p, const FaceCoords& c) {
-  return p.m.albedo * (0.92f + 0.12f * ValueNoiseMixed(p.seed_mix, c.u * (1.0f / 0.1f), c.v * (1.0f / 0.1f)));
+Rgb Skin(const PreparedMaterial& p, const FaceCoords& c, NoiseMemo& noise) {
+  return p.m.albedo * (0.92f + 0.12f * ValueNoiseMemo(noise, p.seed_mix, c.u * (1.0f / 0.1f), c.v * (1.0f / 0.1f)));
 }
 
 }  // namespace
@@ -143,7 +165,10 @@ void CarpetN(const PreparedMaterial& p, const FaceCoords&, const float* u, const
 // The other patterns over n points of a face (see Sweep).
 void PaintN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
-  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Paint(q, f); }, p, c, u, v, n, out);
+  NoiseMemo noise;
+  ScuffMemo scuffs;
+  Sweep([&](const PreparedMaterial& q, const FaceCoords& f) { return Paint(q, f, noise, scuffs); }, p, c, u, v, n,
+        out);
 }
 void WoodN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
@@ -151,11 +176,13 @@ void WoodN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const
 }
 void FabricN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
-  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Fabric(q, f); }, p, c, u, v, n, out);
+  NoiseMemo noise;
+  Sweep([&](const PreparedMaterial& q, const FaceCoords& f) { return Fabric(q, f, noise); }, p, c, u, v, n, out);
 }
 void CeilingN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
               SurfaceSample* out) {
-  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Ceiling(q, f); }, p, c, u, v, n, out);
+  CellMemo<CeilingTile, 4> tiles;
+  Sweep([&](const PreparedMaterial& q, const FaceCoords& f) { return Ceiling(q, f, tiles); }, p, c, u, v, n, out);
 }
 void MetalN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
@@ -163,7 +190,8 @@ void MetalN(const PreparedMaterial& p, const FaceCoords& c, const float* u, cons
 }
 void SkinN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n,
            SurfaceSample* out) {
-  Sweep([](const PreparedMaterial& q, const FaceCoords& f) { return Skin(q, f); }, p, c, u, v, n, out);
+  NoiseMemo noise;
+  Sweep([&](const PreparedMaterial& q, const FaceCoords& f) { return Skin(q, f, noise); }, p, c, u, v, n, out);
 }
 
 }  // namespace evermap::sim::render::patterns
