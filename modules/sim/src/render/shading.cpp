@@ -46,22 +46,59 @@ void Shader::ShadeTile(const TileHits& hits, Rgb* out) const {
   const std::uint32_t prim = hits.prim[0];
   bool one_face = prim != kNoPrim;
   for (int k = 0; k < kN; ++k) one_face &= hits.valid[k] && hits.prim[k] == prim;
-  if (!one_face) {  // mixed tile (an edge): lane by lane
-    for (int k = 0; k < kN; ++k) {
-      const bool hit = hits.valid[k] && hits.prim[k] != kNoPrim;
-      out[k] = hit ? Shade(hits.prim[k], Eigen::Vector3f(hits.x[k], hits.y[k], hits.z[k])) : Rgb::Zero();
-    }
+  if (one_face) {
+    ShadeFace(prim, hits.x, hits.y, hits.z, kN, out);
     return;
   }
+  // A mixed tile (an edge): the lanes of each face together, a face's
+  // points packed at the front and the rest of the packet filled with its
+  // first point (so every lane's coordinates are finite).
+  bool pending[kN];
+  for (int k = 0; k < kN; ++k) {
+    pending[k] = hits.valid[k] && hits.prim[k] != kNoPrim;
+    if (!pending[k]) out[k] = Rgb::Zero();
+  }
+  for (int k0 = 0; k0 < kN; ++k0) {
+    if (!pending[k0]) continue;
+    const std::uint32_t face_prim = hits.prim[k0];
+    alignas(64) float x[kN], y[kN], z[kN];
+    int lanes[kN];
+    int n = 0;
+    for (int k = k0; k < kN; ++k) {
+      if (!pending[k] || hits.prim[k] != face_prim) continue;
+      pending[k] = false;
+      lanes[n] = k;
+      x[n] = hits.x[k];
+      y[n] = hits.y[k];
+      z[n] = hits.z[k];
+      ++n;
+    }
+    if (n == 1) {
+      out[k0] = Shade(face_prim, Eigen::Vector3f(x[0], y[0], z[0]));
+      continue;
+    }
+    for (int k = n; k < kN; ++k) {
+      x[k] = x[0];
+      y[k] = y[0];
+      z[k] = z[0];
+    }
+    Rgb colours[kN];
+    ShadeFace(face_prim, x, y, z, n, colours);
+    for (int j = 0; j < n; ++j) out[lanes[j]] = colours[j];
+  }
+}
+
+void Shader::ShadeFace(std::uint32_t prim, const float* x, const float* y, const float* z, int n, Rgb* out) const {
+  constexpr int kN = TileHits::kLanes;
   const std::uint32_t box = prim / 6;
   const int face = static_cast<int>(prim % 6);
   alignas(64) float u[kN], v[kN], light[kN];
   FaceCoords c;
-  frames_[box].CoordsN<kN>(hits.x, hits.y, hits.z, face, u, v, &c);
+  frames_[box].CoordsN<kN>(x, y, z, face, u, v, &c);
   light_.AtN<kN>(box, face, u, v, light);
   SurfaceSample samples[kN];
-  EvaluateTextureN(materials_[box], c, u, v, kN, samples);
-  for (int k = 0; k < kN; ++k) out[k] = Lit(samples[k], light[k]);
+  EvaluateTextureN(materials_[box], c, u, v, n, samples);
+  for (int k = 0; k < n; ++k) out[k] = Lit(samples[k], light[k]);
 }
 
 }  // namespace evermap::sim::render

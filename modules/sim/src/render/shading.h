@@ -27,8 +27,8 @@ class Shader {
   Rgb Shade(std::uint32_t prim, const Eigen::Vector3f& p) const;
 
   // Shade() of every valid lane of a tile that has a hit, into out[k];
-  // black for the other lanes. Same values as Shade() lane by lane, faster
-  // when all lanes hit one face.
+  // black for the other lanes. Same values as Shade() lane by lane, faster:
+  // the lanes on one face are shaded together.
   void ShadeTile(const TileHits& hits, Rgb* out) const;
 
   // Box::object_id of the box a primitive belongs to.
@@ -36,6 +36,10 @@ class Shader {
 
  private:
   static std::vector<BoxFrame> Frames(const Scene& scene);
+
+  // Shade() of n <= TileHits::kLanes points (x[k], y[k], z[k]) on face
+  // prim into out[k]; all kLanes entries of x, y, z must be finite points.
+  void ShadeFace(std::uint32_t prim, const float* x, const float* y, const float* z, int n, Rgb* out) const;
 
   // The light of a textured sample: windows panes glow, the rest is lit.
   Rgb Lit(const SurfaceSample& s, float light) const {
