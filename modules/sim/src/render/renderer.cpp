@@ -3,6 +3,7 @@
 #include "evermap/sim/renderer.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "render/embree_scene.h"
@@ -24,6 +25,14 @@ struct Renderer::Impl {
 
 namespace {
 
+// Whether all lanes of a tile are on the image (lane k is pixel
+// (u0 + k % 4, v0 + k / 4)).
+bool AllValid(const render::TileHits& hits) {
+  bool all = true;
+  for (int k = 0; k < render::TileHits::kLanes; ++k) all &= hits.valid[k];
+  return all;
+}
+
 // Shades a tile and writes its valid pixels into a BGR image (black where
 // nothing is hit).
 void StoreTile(const render::Shader& shader, const render::TileHits& hits, std::uint8_t* bgr) {
@@ -32,6 +41,18 @@ void StoreTile(const render::Shader& shader, const render::TileHits& hits, std::
   shader.ShadeTile(hits, colour);
   std::uint8_t rgb[3 * kN];
   render::EncodeSrgbN(colour, kN, rgb);
+  if (AllValid(hits)) {  // interior tile: 4 rows of 4 adjacent pixels
+    for (int row = 0; row < 4; ++row) {
+      std::uint8_t* px = bgr + 3 * hits.pixel[4 * row];
+      const std::uint8_t* src = rgb + 12 * row;
+      for (int k = 0; k < 4; ++k) {
+        px[3 * k] = src[3 * k + 2];
+        px[3 * k + 1] = src[3 * k + 1];
+        px[3 * k + 2] = src[3 * k];
+      }
+    }
+    return;
+  }
   for (int k = 0; k < kN; ++k) {
     if (!hits.valid[k]) continue;
     std::uint8_t* px = bgr + 3 * hits.pixel[k];
@@ -95,11 +116,20 @@ RgbdFrame Renderer::RenderRgbd(const Eigen::Isometry3d& camera_pose, const Pinho
   render::TraceImage(impl_->embree, *rays, camera_pose, std::numeric_limits<float>::infinity(),
                      [&](const render::TileHits& hits) {
                        StoreTile(shader, hits, bgr);
-                       for (int k = 0; k < render::TileHits::kLanes; ++k) {
-                         if (!hits.valid[k]) continue;
-                         const std::size_t pixel = hits.pixel[k];
-                         const float d = hits.t[k] * hits.bearing_x[k];  // along the optical axis
-                         depth[pixel] = hits.prim[k] != kNoPrim && d <= max_depth ? d : 0.0f;
+                       constexpr int kN = render::TileHits::kLanes;
+                       float d[kN];
+                       for (int k = 0; k < kN; ++k) {
+                         const float z = hits.t[k] * hits.bearing_x[k];  // along the optical axis
+                         d[k] = hits.prim[k] != kNoPrim && z <= max_depth ? z : 0.0f;
+                       }
+                       if (AllValid(hits)) {
+                         for (int row = 0; row < 4; ++row) {
+                           std::memcpy(depth + hits.pixel[4 * row], d + 4 * row, 4 * sizeof(float));
+                         }
+                         return;
+                       }
+                       for (int k = 0; k < kN; ++k) {
+                         if (hits.valid[k]) depth[hits.pixel[k]] = d[k];
                        }
                      });
   return frame;
