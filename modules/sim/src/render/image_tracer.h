@@ -48,11 +48,20 @@ void TraceImage(const EmbreeScene& scene, const BearingTable& rays, const Eigen:
   for (int tv = 0; tv < rays.TilesV(); ++tv) {
     for (int tu = 0; tu < rays.TilesU(); ++tu) {
       const int u0 = 4 * tu, v0 = 4 * tv;
-      for (int k = 0; k < 16; ++k) {
-        const int u = u0 + (k & 3), v = v0 + (k >> 2);
-        hits.valid[k] = u < rays.width && v < rays.height;
-        valid[k] = hits.valid[k] ? -1 : 0;
-        hits.pixel[k] = hits.valid[k] ? static_cast<std::size_t>(v) * w + static_cast<std::size_t>(u) : 0;
+      if (u0 + 4 <= rays.width && v0 + 4 <= rays.height) {  // interior tile: all lanes on the image
+        const std::size_t first = static_cast<std::size_t>(v0) * w + static_cast<std::size_t>(u0);
+        for (int k = 0; k < 16; ++k) {
+          hits.valid[k] = true;
+          valid[k] = -1;
+          hits.pixel[k] = first + static_cast<std::size_t>(k >> 2) * w + static_cast<std::size_t>(k & 3);
+        }
+      } else {
+        for (int k = 0; k < 16; ++k) {
+          const int u = u0 + (k & 3), v = v0 + (k >> 2);
+          hits.valid[k] = u < rays.width && v < rays.height;
+          valid[k] = hits.valid[k] ? -1 : 0;
+          hits.pixel[k] = hits.valid[k] ? static_cast<std::size_t>(v) * w + static_cast<std::size_t>(u) : 0;
+        }
       }
       const float* bx = rays.Tile(tu, tv);
       const float* by = bx + 16;
