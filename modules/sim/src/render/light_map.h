@@ -49,9 +49,9 @@ class LightMap {
       cell[k] = j * g.nu + i;
     }
     const float* samples = samples_.data() + g.offset;
-    bool one_cell = true;  // usual: the grid step is 0.5 m, a tile a few cm
-    for (int k = 1; k < kN; ++k) one_cell &= cell[k] == cell[0];
-    if (one_cell) {  // the 4 samples once, and a loop that vectorises
+    std::int32_t differ = 0;  // usual: one cell (the grid step is 0.5 m, a tile a few cm)
+    for (int k = 1; k < kN; ++k) differ |= cell[k] ^ cell[0];  // (vectorises, unlike &= ==)
+    if (differ == 0) {  // the 4 samples once, and a loop that vectorises
       const float* row = samples + cell[0];
       const float s00 = row[0], s10 = row[1], s01 = row[g.nu], s11 = row[g.nu + 1];
       for (int k = 0; k < kN; ++k) {

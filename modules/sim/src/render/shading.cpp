@@ -44,9 +44,13 @@ Shader::Shader(const Scene& scene) : frames_(Frames(scene)), light_(frames_, sce
 void Shader::ShadeTile(const TileHits& hits, Rgb* out) const {
   constexpr int kN = TileHits::kLanes;
   const std::uint32_t prim = hits.prim[0];
-  bool one_face = prim != kNoPrim;
-  for (int k = 0; k < kN; ++k) one_face &= hits.valid[k] && hits.prim[k] == prim;
-  if (one_face) {
+  std::uint32_t differ = 0;  // (vectorises)
+  int invalid = 0;
+  for (int k = 0; k < kN; ++k) {
+    differ |= hits.prim[k] ^ prim;
+    invalid |= hits.valid[k] ? 0 : 1;
+  }
+  if (prim != kNoPrim && differ == 0 && invalid == 0) {
     ShadeFace(prim, hits.x, hits.y, hits.z, kN, out);
     return;
   }
