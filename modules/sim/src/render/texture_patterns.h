@@ -70,6 +70,56 @@ void Sweep(const Pattern& pattern, const PreparedMaterial& p, FaceCoords c, cons
   }
 }
 
+// Values keyed by a lattice cell (a, b), remembered over one tile's points:
+// a tile spans a few cm, so its points share a handful of cells (book,
+// ceiling tile, ...) and each cell's hashes are computed once. Up to N cells
+// are kept; further ones are computed on every call. make(a, b) must be a
+// pure function of the cell, so the values do not depend on the memo.
+template <class V, int N>
+class CellMemo {
+ public:
+  template <class Make>
+  V Get(std::int32_t a, std::int32_t b, const Make& make) {
+    for (int j = 0; j < count_; ++j) {
+      if (a_[j] == a && b_[j] == b) return values_[j];
+    }
+    const V value = make(a, b);
+    if (count_ < N) {
+      a_[count_] = a;
+      b_[count_] = b;
+      values_[count_] = value;
+      ++count_;
+    }
+    return value;
+  }
+
+ private:
+  int count_ = 0;
+  std::int32_t a_[N];
+  std::int32_t b_[N];
+  V values_[N];
+};
+
+// ValueNoiseMixed (noise.h) with the lattice corners' hashes remembered over
+// a tile: the same arithmetic, so the same values.
+struct NoiseCorners {
+  float a, b, c, d;
+};
+using NoiseMemo = CellMemo<NoiseCorners, 4>;
+
+inline float ValueNoiseMemo(NoiseMemo& memo, std::uint32_t ms, float x, float y) {
+  const std::int32_t ix = FloorInt(x);
+  const std::int32_t iy = FloorInt(y);
+  const float fx = Smooth(x - static_cast<float>(ix));
+  const float fy = Smooth(y - static_cast<float>(iy));
+  const NoiseCorners q = memo.Get(ix, iy, [ms](std::int32_t i, std::int32_t j) {
+    return NoiseCorners{Unit(HashMixed(ms, i, j)), Unit(HashMixed(ms, i + 1, j)), Unit(HashMixed(ms, i, j + 1)),
+                        Unit(HashMixed(ms, i + 1, j + 1))};
+  });
+  const float ab = q.a + (q.b - q.a) * fx;
+  return ab + ((q.c + (q.d - q.c) * fx) - ab) * fy;
+}
+
 // Surfaces (textures_surfaces.cpp).
 void PaintN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
 void WoodN(const PreparedMaterial& p, const FaceCoords& c, const float* u, const float* v, int n, SurfaceSample* out);
