@@ -1,7 +1,11 @@
 evermap_add_executable(evermap_cli OUTPUT_NAME evermap
   SOURCES
     app_context.cpp
+    localise_command.cpp
     main.cpp
+    map_command.cpp
+    map_input.cpp
+    map_inspect_command.cpp
     rawlog_command.cpp
     rawlog_report.cpp
     spectral_command.cpp
@@ -9,6 +13,7 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     sim_command.cpp
     sim_common.cpp
     sim_record_command.cpp
+    temporal_command.cpp temporal_eval.cpp
     spectral_eval.cpp
     vision_command.cpp
   DEPS
@@ -16,7 +21,10 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     evermap::io
     evermap::spectral
     evermap::vision
+    evermap::map
+    evermap::export
     evermap::sim
+    evermap::temporal
     mrpt::obs
     opencv_core opencv_imgproc opencv_imgcodecs
     CLI11::CLI11

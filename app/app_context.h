@@ -32,5 +32,8 @@ void AddRawlogCommands(CLI::App& root, AppContext& ctx);
 void AddSpectralCommands(CLI::App& root, AppContext& ctx);
 void AddVisionCommands(CLI::App& root, AppContext& ctx);
 void AddSimCommands(CLI::App& root, AppContext& ctx);
+void AddMapCommands(CLI::App& root, AppContext& ctx);
+void AddLocaliseCommands(CLI::App& root, AppContext& ctx);
+void AddTemporalCommands(CLI::App& root, AppContext& ctx);
 
 }  // namespace evermap::app

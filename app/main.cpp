@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
   evermap::app::AddSpectralCommands(root, ctx);
   evermap::app::AddVisionCommands(root, ctx);
   evermap::app::AddSimCommands(root, ctx);
+  evermap::app::AddMapCommands(root, ctx);
+  evermap::app::AddLocaliseCommands(root, ctx);
+  evermap::app::AddTemporalCommands(root, ctx);
 
   try {
     root.parse(argc, argv);

@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # Sets up what is missing, builds evermap, and runs the current main jobs on
-# the shipped data: `evermap rawlog info` on every rawlog in rawlogs/; a
-# FreMEn model of the real office door (train on a week, predict the next two
-# days); the simulated office (floor plan, 3D scene, panoramas on a Tuesday
-# morning and a Tuesday night, a short patrol rawlog); and relative pose
-# between two rendered panoramas. Text on the terminal; JSON reports, models,
-# PNGs, the .3Dscene and the rawlog in out/demo/.
+# the shipped data. Main job: the hybrid map with adaptive spherical views -
+# teach a 10-node map from rawlogs/teach.rawlog, apply the day-2 and day-29
+# route runs as daily updates ("sleep"), localise the day-29 panoramas with
+# the static and the adaptive views, export the map (PNG, .3Dscene, JSON).
+# Then: `evermap rawlog info` on every rawlog in rawlogs/; a FreMEn model of
+# the real office door (train on a week, predict the next two days); the
+# simulated office (floor plan, 3D scene, panoramas on a Tuesday morning and
+# a Tuesday night, a short patrol rawlog); and relative pose between two
+# rendered panoramas. Text on the terminal; the map bundle, JSON reports,
+# CSV, models, PNGs, the .3Dscene files and the rawlog in out/demo/.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
@@ -24,6 +28,43 @@ evermap_build_target
 evermap="$dir/bin/evermap"
 out="$EVERMAP_ROOT/out/demo"
 mkdir -p "$out"
+
+# ---- main job: hybrid map with adaptive spherical views -------------------
+map="$out/office.evmap"
+map_ini="$EVERMAP_ROOT/ini/map.ini"
+echo
+"$evermap" map build --rawlog "$EVERMAP_ROOT/rawlogs/teach.rawlog" --ini "$map_ini" -o "$map"
+"$evermap" map build --quiet --rawlog "$EVERMAP_ROOT/rawlogs/teach.rawlog" --ini "$map_ini" \
+  -o "$map" --json >"$out/map_build.json"
+for day in route_day2 route_day29; do
+  echo
+  "$evermap" map update --map "$map" --rawlog "$EVERMAP_ROOT/rawlogs/$day.rawlog" --ini "$map_ini"
+done
+echo
+for mode in static adaptive; do
+  "$evermap" localise --quiet --map "$map" --rawlog "$EVERMAP_ROOT/rawlogs/route_day29.rawlog" \
+    --ini "$map_ini" --mode "$mode" --csv "$out/localise_day29_$mode.csv" --json \
+    >"$out/localise_day29_$mode.json"
+done
+"$evermap" localise --map "$map" --rawlog "$EVERMAP_ROOT/rawlogs/route_day29.rawlog" --ini "$map_ini" \
+  | tail -n 1
+for format in png 3dscene json; do
+  ext=$format
+  [ "$format" = 3dscene ] && ext=3Dscene
+  "$evermap" map export --map "$map" --format "$format" -o "$out/office_map.$ext"
+done
+python3 - "$out" <<'PY' || true
+import json, sys
+out = sys.argv[1]
+for mode in ("static", "adaptive"):
+    j = json.load(open(f"{out}/localise_day29_{mode}.json"))
+    sims = [r["similarity"] for r in j["results"]]
+    print(f"day 29, {mode:8s} views: {j['localised']}/{j['panoramas']} panoramas localised, "
+          f"mean similarity {sum(sims) / max(1, len(sims)):.1f}")
+print("(two updates: new features are still in STM - with n = 3 STM stages they reach the LTM on the 4th "
+      "update, see tests/map/test_pipeline_sim.cpp for 10 days)")
+PY
+log "map: $map (bundle), $out/map_build.json, $out/localise_day29_*.{csv,json}, $out/office_map.*"
 for rawlog in "$EVERMAP_ROOT"/rawlogs/*.rawlog; do
   name=$(basename "$rawlog" .rawlog)
   echo

@@ -8,7 +8,7 @@ packages=(
   g++ cmake ninja-build pkg-config ccache
   libmrpt-dev mrpt-common mrpt-apps
   libopencv-dev libceres-dev liboctomap-dev libeigen3-dev libopengv-dev
-  libfftw3-dev libembree-dev zlib1g-dev
+  libfftw3-dev libembree-dev libnanoflann-dev zlib1g-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
 )
 if [ "${1:-}" = "--fuzz" ]; then

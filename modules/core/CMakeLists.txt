@@ -9,6 +9,7 @@ evermap_add_module(core
     src/logging.cpp
     src/options.cpp
     src/progress.cpp
+    src/sha256.cpp
     src/text.cpp
     src/time.cpp
   PUBLIC_DEPS

@@ -6,6 +6,7 @@ evermap_add_test(core
     test_ini.cpp
     test_options.cpp
     test_progress.cpp
+    test_sha256.cpp
     test_text.cpp
     test_time.cpp
   DEPS evermap::core
@@ -13,5 +14,6 @@ evermap_add_test(core
 
 evermap_add_test(ini_files
   SOURCES test_ini_files.cpp
-  DEPS evermap::core evermap::io evermap::spectral evermap::vision evermap::sim evermap::test_support
+  DEPS evermap::core evermap::io evermap::spectral evermap::vision evermap::sim evermap::memory
+    evermap::map evermap::temporal evermap::test_support
   LABELS core)

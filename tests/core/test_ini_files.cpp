@@ -10,11 +10,16 @@
 #include "evermap/core/ini.h"
 #include "evermap/core/options.h"
 #include "evermap/io/rawlog_scan.h"
+#include "evermap/map/graph_optimiser.h"
+#include "evermap/map/map_options.h"
+#include "evermap/memory/memory_options.h"
 #include "evermap/spectral/nonuniform_model.h"
 #include "evermap/sim/recorder.h"
 #include "evermap/sim/rig_options.h"
 #include "evermap/sim/world.h"
 #include "evermap/spectral/uniform_model.h"
+#include "evermap/temporal/temporal_map.h"
+#include "evermap/temporal/temporal_options.h"
 #include "evermap/vision/equirect_camera.h"
 #include "evermap/vision/features.h"
 #include "evermap/vision/matching.h"
@@ -57,6 +62,19 @@ const std::map<std::string, Loader>& Owners() {
        [](const config::IniSection& s) { config::LoadOptions<vision::ShortlistOptions>(s); }},
       {"vision_relative_pose",
        [](const config::IniSection& s) { config::LoadOptions<vision::RelativePoseOptions>(s); }},
+      {"memory", [](const config::IniSection& s) { config::LoadOptions<memory::MemoryOptions>(s); }},
+      {"map_teach", [](const config::IniSection& s) { config::LoadOptions<map::TeachOptions>(s); }},
+      {"map_update", [](const config::IniSection& s) { config::LoadOptions<map::UpdateOptions>(s); }},
+      {"map_localise",
+       [](const config::IniSection& s) { config::LoadOptions<map::LocaliseOptions>(s); }},
+      {"map_graph_optimiser",
+       [](const config::IniSection& s) { config::LoadOptions<map::GraphOptimiserOptions>(s); }},
+      {"temporal_octree",
+       [](const config::IniSection& s) { config::LoadOptions<temporal::OctreeOptions>(s); }},
+      {"temporal_registration",
+       [](const config::IniSection& s) { config::LoadOptions<temporal::RegistrationOptions>(s); }},
+      {"temporal_localisation",
+       [](const config::IniSection& s) { config::LoadOptions<temporal::LocalisationOptions>(s); }},
   };
   return owners;
 }
@@ -65,8 +83,10 @@ std::vector<std::filesystem::path> ShippedIniFiles() {
   std::vector<std::filesystem::path> files;
   for (const auto& e :
        std::filesystem::recursive_directory_iterator(evermap::testing::SourceDir() / "ini")) {
-    // World files (ini/worlds/) are read whole by sim::World (WorldFilesLoad).
+    // World files (ini/worlds/) are read whole by sim::World (WorldFilesLoad);
+    // places.ini, one section per place, by temporal::LoadPlaces (PlacesFileLoads).
     if (e.path().parent_path().filename() == "worlds") continue;
+    if (e.path().filename() == "places.ini") continue;
     if (e.path().extension() == ".ini") files.push_back(e.path());
   }
   return files;
@@ -98,6 +118,11 @@ TEST(ShippedIni, WorldFilesLoad) {
     ++worlds;
   }
   EXPECT_GE(worlds, 1);
+}
+
+TEST(ShippedIni, PlacesFileLoads) {
+  const auto ini = config::IniFile::Load((evermap::testing::SourceDir() / "ini/places.ini").string());
+  EXPECT_EQ(temporal::LoadPlaces(ini).size(), 8u);
 }
 
 TEST(ShippedIni, SimDefaultsMatchTheCode) {

@@ -7,9 +7,10 @@
 // truncated or corrupt file is a DataError carrying the scan's message (file,
 // entry index, byte offset) before any observation is delivered.
 //
-// Delivered: plain observations, and every observation of a sensory frame,
-// in file order. Action collections (CActionRobotMovement2D etc.) are
-// skipped: evermap's pipelines take odometry from CObservationOdometry.
+// Delivered, in file order: plain observations and every observation of a
+// sensory frame to `visit`; every action of an action collection (e.g. the
+// CActionRobotMovement2D odometry of action/sensory-frame rawlogs) to
+// `on_action`, when one is given.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +21,9 @@
 #include "evermap/io/rawlog_scan.h"
 
 namespace mrpt::obs {
+class CAction;
 class CObservation;
-}
+}  // namespace mrpt::obs
 
 namespace evermap::io {
 
@@ -29,10 +31,14 @@ namespace evermap::io {
 using ObservationVisitor =
     std::function<void(uint64_t entry, const std::shared_ptr<mrpt::obs::CObservation>& observation)>;
 
-// Returns the number of observations delivered. IoError if the file cannot
+using ActionVisitor = std::function<void(uint64_t entry, const mrpt::obs::CAction& action)>;
+
+// Returns the number of observations delivered. Reads the first
+// `max_entries` top-level entries only, if not 0. IoError if the file cannot
 // be opened, DataError if it is not a clean rawlog. Exceptions thrown by
-// `visit` propagate unchanged.
+// the visitors propagate unchanged.
 uint64_t ReadObservations(const std::string& path, const RawlogScanOptions& options,
-                          const ObservationVisitor& visit);
+                          const ObservationVisitor& visit, const ActionVisitor& on_action = {},
+                          uint64_t max_entries = 0);
 
 }  // namespace evermap::io

@@ -1,0 +1,209 @@
+// `evermap map build | update`: teach a map from a rawlog and apply daily
+// updates to it (modules/map: teach.h, daily_update.h). Wiring only.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app_context.h"
+#include "evermap/core/error.h"
+#include "evermap/core/time.h"
+#include "evermap/map/daily_update.h"
+#include "evermap/map/map_bundle.h"
+#include "evermap/map/teach.h"
+#include "evermap/vision/angles.h"
+#include "map_input.h"
+#include "map_inspect_command.h"
+
+namespace evermap::app {
+namespace {
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+// ---- build -------------------------------------------------------------------
+struct BuildArgs {
+  std::string rawlog;
+  std::string ini;
+  std::string output;
+  std::string label = "PANO";
+  bool json = false;
+};
+
+void RunBuild(const BuildArgs& a, AppContext& ctx) {
+  const MapConfig config = LoadMapConfig(a.ini);
+  const KeyframeRead read =
+      ReadKeyframes(a.rawlog, a.label, config.camera, config.features, true, ctx);
+  if (read.keyframes.empty()) {
+    throw DataError(a.rawlog + ": no panoramas labelled \"" + a.label + "\" with odometry (" +
+                    std::to_string(read.panoramas) + " panoramas, " +
+                    std::to_string(read.observations) + " observations)");
+  }
+  map::TeachResult taught = map::Teach(read.keyframes, config.pipeline);
+  taught.map.teach_source = std::filesystem::path(a.rawlog).filename().string();
+  map::SaveBundle(taught.map, a.output);
+  const map::TeachReport& r = taught.report;
+
+  nlohmann::json j;
+  j["map"] = a.output;
+  j["rawlog"] = a.rawlog;
+  j["panoramas"] = read.keyframes.size();
+  j["travelled_m"] = r.travelled_m;
+  j["nodes"] = taught.map.nodes.size();
+  j["edges"] = {{"odometry", r.odometry_edges}, {"visual", r.visual_edges}};
+  j["loop_revisits"] = r.loop_revisits;
+  j["optimised"] = r.optimised;
+  j["optimiser"] = r.optimiser_summary;
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const auto& [id, node] : taught.map.nodes) {
+    const map::Pose2D& p = taught.map.graph.poses.at(id);
+    nodes.push_back({{"id", id},
+                     {"time", FormatIsoUtc(node.created)},
+                     {"x", p.x},
+                     {"y", p.y},
+                     {"yaw_deg", vision::RadToDeg(p.yaw)},
+                     {"features", node.static_view.size()}});
+  }
+  j["node_list"] = nodes;
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << "built " << a.output << ": " << taught.map.nodes.size() << " nodes from "
+            << read.keyframes.size() << " panoramas, " << Fixed(r.travelled_m, 2)
+            << " m travelled\n";
+  std::cout << "edges: " << r.odometry_edges << " odometry, " << r.visual_edges << " visual; "
+            << (r.optimised ? "optimised: " : "not optimised ") << r.optimiser_summary << "\n";
+  for (const auto& n : nodes) {
+    std::cout << "  node " << n["id"].get<int>() << "  " << n["time"].get<std::string>() << "  ("
+              << Fixed(n["x"].get<double>(), 2) << ", " << Fixed(n["y"].get<double>(), 2) << ", "
+              << Fixed(n["yaw_deg"].get<double>(), 1) << " deg)  " << n["features"].get<size_t>()
+              << " features\n";
+  }
+}
+
+// ---- update ------------------------------------------------------------------
+struct UpdateArgs {
+  std::string map;
+  std::string rawlog;
+  std::string ini;
+  std::string label = "PANO";
+  bool json = false;
+};
+
+void RunUpdate(const UpdateArgs& a, AppContext& ctx) {
+  const MapConfig config = LoadMapConfig(a.ini);
+  map::HybridMap hybrid = map::LoadBundle(a.map);
+  const vision::EquirectCamera camera = MapCamera(hybrid, a.map);
+  if (config.camera && !(*config.camera == camera)) {
+    ctx.logger.Warn("[vision_camera] differs from the map's camera; using the map's");
+  }
+  const vision::DetectorKind detector = hybrid.nodes.begin()->second.static_view.detector();
+  if (config.features.detector != detector) {
+    throw ConfigError(a.ini + " [vision_features] detector: differs from the detector the map " +
+                      a.map + " was built with");
+  }
+  if (!(config.pipeline.memory == hybrid.memory_options)) {
+    ctx.logger.Warn("[memory] differs from the map's memory options; the map's are used");
+  }
+  const KeyframeRead read = ReadKeyframes(a.rawlog, a.label, camera, config.features, false, ctx);
+  const map::UpdateResult result = map::ApplyDailyUpdate(hybrid, read.keyframes, config.pipeline);
+  bool changed = false;
+  for (const auto& d : result.days) changed = changed || !d.skipped;
+  if (changed) map::SaveBundle(hybrid, a.map);
+
+  const int64_t teach_day = map::DayNumber(hybrid.created, config.pipeline.update.day_boundary_h);
+  nlohmann::json j;
+  j["map"] = a.map;
+  j["rawlog"] = a.rawlog;
+  j["panoramas"] = read.keyframes.size();
+  j["saved"] = changed;
+  nlohmann::json days = nlohmann::json::array();
+  for (const map::DayUpdate& d : result.days) {
+    nlohmann::json jd;
+    jd["day"] = d.day;
+    jd["day_since_teach"] = d.day - teach_day + 1;
+    jd["skipped"] = d.skipped;
+    jd["views"] = d.views;
+    jd["localised"] = d.localised;
+    nlohmann::json nodes = nlohmann::json::array();
+    for (const map::NodeUpdate& n : d.nodes) {
+      const map::DayRecord& r = n.record;
+      nodes.push_back({{"node", n.node},
+                       {"time", FormatIsoUtc(r.view_time)},
+                       {"matches", r.adaptive_matches},
+                       {"static_matches", r.static_matches},
+                       {"yaw_deg", vision::RadToDeg(r.yaw_rad)},
+                       {"matched_stored", n.matched_stored},
+                       {"added", r.added},
+                       {"promoted", r.promoted},
+                       {"forgotten", r.forgotten},
+                       {"ltm", r.ltm_size},
+                       {"stm", r.stm_size}});
+    }
+    jd["nodes"] = nodes;
+    days.push_back(jd);
+  }
+  j["days"] = days;
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  for (const auto& d : days) {
+    std::cout << "day " << d["day_since_teach"].get<int64_t>() << " (" << d["views"].get<int>()
+              << " panoramas): ";
+    if (d["skipped"].get<bool>()) {
+      std::cout << "already applied, skipped (not counted again)\n";
+      continue;
+    }
+    std::cout << d["localised"].get<int>() << " localised, " << d["nodes"].size()
+              << " nodes updated\n";
+    for (const auto& n : d["nodes"]) {
+      std::cout << "  node " << n["node"].get<int>() << ": " << n["matches"].get<int>()
+                << " matches (" << n["static_matches"].get<int>() << " static), added "
+                << n["added"].get<int>() << ", promoted " << n["promoted"].get<int>()
+                << ", forgotten " << n["forgotten"].get<int>() << "; LTM " << n["ltm"].get<int>()
+                << ", STM " << n["stm"].get<int>() << "\n";
+    }
+  }
+  std::cout << (changed ? "saved " + a.map : "nothing to apply; " + a.map + " unchanged") << "\n";
+}
+
+}  // namespace
+
+void AddMapCommands(CLI::App& root, AppContext& ctx) {
+  auto* map_cmd = root.add_subcommand(
+      "map", "Build, update and inspect hybrid maps (adaptive spherical views)");
+  map_cmd->require_subcommand(1);
+
+  auto build = std::make_shared<BuildArgs>();
+  auto* b =
+      map_cmd->add_subcommand("build", "Teach: build a map from a run's panoramas and odometry");
+  b->add_option("--rawlog", build->rawlog, "Teach run rawlog")->required()->type_name("FILE");
+  AddIniOption(*b, build->ini, "map pipeline and vision sections, e.g. ini/map.ini");
+  AddOutputOption(*b, build->output, "Map bundle directory to write (*.evmap)", true);
+  b->add_option("--label", build->label, "Sensor label of the panoramas")->capture_default_str();
+  AddJsonFlag(*b, build->json);
+  b->callback([build, &ctx] { RunBuild(*build, ctx); });
+
+  auto update = std::make_shared<UpdateArgs>();
+  auto* u = map_cmd->add_subcommand("update",
+                                    "Daily update (sleep): adapt the nodes' views to a day's run");
+  u->add_option("--map", update->map, "Map bundle directory (*.evmap), updated in place")
+      ->required()
+      ->type_name("DIR");
+  u->add_option("--rawlog", update->rawlog, "The day's rawlog")->required()->type_name("FILE");
+  AddIniOption(*u, update->ini, "map pipeline and vision sections, e.g. ini/map.ini");
+  u->add_option("--label", update->label, "Sensor label of the panoramas")->capture_default_str();
+  AddJsonFlag(*u, update->json);
+  u->callback([update, &ctx] { RunUpdate(*update, ctx); });
+
+  AddMapInspectCommands(*map_cmd, ctx);  // info, export (map_inspect_command.cpp)
+}
+
+}  // namespace evermap::app

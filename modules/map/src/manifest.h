@@ -1,0 +1,25 @@
+// manifest.json of a map bundle (map_bundle.h): JSON text <-> BundleManifest.
+// Internal to the map module.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "evermap/map/map_bundle.h"
+
+namespace evermap::map::internal {
+
+inline constexpr const char* kManifestName = "manifest.json";
+inline constexpr const char* kMapFileName = "map.evmm";
+inline constexpr const char* kNodesFileName = "nodes.evmn";
+inline constexpr const char* kGraphFileName = "graph.graph";
+// manifest.json is small; anything larger is not one.
+inline constexpr uint64_t kMaxManifestBytes = 1 << 20;
+
+std::string FormatManifest(const BundleManifest& manifest);
+// DataError "<source_name>: ..." for invalid JSON, missing or mistyped
+// fields, a format version above kBundleFormatVersion, or a file list other
+// than exactly map.evmm, nodes.evmn and graph.graph.
+BundleManifest ParseManifest(std::string_view text, const std::string& source_name);
+
+}  // namespace evermap::map::internal

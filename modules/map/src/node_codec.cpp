@@ -1,0 +1,325 @@
+#include "node_codec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <thread>
+#include <limits>
+
+#include "evermap/core/error.h"
+#include "evermap/memory/feature_memory.h"
+#include "evermap/vision/spherical_view.h"
+
+namespace evermap::map::internal {
+namespace {
+
+constexpr uint64_t kMaxNodeId = std::numeric_limits<NodeId>::max();
+constexpr uint64_t kMaxTeachSourceBytes = 1 << 20;
+
+NodeId ReadNodeId(ByteReader& in, const char* what) {
+  const size_t at = in.offset();
+  const uint64_t id = in.VarU64();
+  if (id > kMaxNodeId) in.FailAt(at, std::string(what) + " " + std::to_string(id) + " does not fit 32 bits");
+  return static_cast<NodeId>(id);
+}
+
+uint32_t ReadU32Count(ByteReader& in, const char* what) {
+  const size_t at = in.offset();
+  const uint64_t v = in.VarU64();
+  if (v > std::numeric_limits<uint32_t>::max()) {
+    in.FailAt(at, std::string(what) + " " + std::to_string(v) + " does not fit 32 bits");
+  }
+  return static_cast<uint32_t>(v);
+}
+
+double ReadFinite(ByteReader& in, const char* what) {
+  const size_t at = in.offset();
+  const double v = in.F64();
+  if (!std::isfinite(v)) in.FailAt(at, std::string(what) + " is not finite");
+  return v;
+}
+
+void EncodeDay(const DayRecord& d, ByteWriter& out) {
+  out.VarI64(d.day);
+  out.I64(d.view_time);
+  out.VarU64(d.static_matches);
+  out.VarU64(d.adaptive_matches);
+  out.F64(d.yaw_rad);
+  out.VarU64(d.added);
+  out.VarU64(d.promoted);
+  out.VarU64(d.forgotten);
+  out.VarU64(d.ltm_size);
+  out.VarU64(d.stm_size);
+}
+
+DayRecord DecodeDay(ByteReader& in) {
+  DayRecord d;
+  d.day = in.VarI64();
+  d.view_time = in.I64();
+  d.static_matches = ReadU32Count(in, "static matches");
+  d.adaptive_matches = ReadU32Count(in, "adaptive matches");
+  d.yaw_rad = ReadFinite(in, "day yaw");
+  d.added = ReadU32Count(in, "added count");
+  d.promoted = ReadU32Count(in, "promoted count");
+  d.forgotten = ReadU32Count(in, "forgotten count");
+  d.ltm_size = ReadU32Count(in, "LTM size");
+  d.stm_size = ReadU32Count(in, "STM size");
+  return d;
+}
+
+void EncodePose(const Pose2D& p, ByteWriter& out) {
+  out.F64(p.x);
+  out.F64(p.y);
+  out.F64(p.yaw);
+}
+
+Pose2D DecodePose(ByteReader& in) {
+  Pose2D p;
+  p.x = ReadFinite(in, "pose x");
+  p.y = ReadFinite(in, "pose y");
+  p.yaw = ReadFinite(in, "pose yaw");
+  return p;
+}
+
+}  // namespace
+
+void EncodeNode(const MapNode& node, ByteWriter& out) {
+  out.VarU64(node.id);
+  out.I64(node.created);
+  vision::EncodeView(node.static_view, out);
+  const AdaptiveView& a = node.adaptive;
+  memory::EncodeMemory(a.memory(), out);
+  out.VarU64(a.ids().size());
+  memory::FeatureId previous = 0;
+  for (memory::FeatureId id : a.ids()) {
+    out.VarU64(id - previous);  // ids ascend strictly: deltas are small
+    previous = id;
+  }
+  vision::EncodeView(a.features(), out);
+  out.VarU64(a.next_id());
+  out.VarU64(node.days.size());
+  for (const DayRecord& d : node.days) EncodeDay(d, out);
+}
+
+MapNode DecodeNode(ByteReader& in) {
+  MapNode node;
+  node.id = ReadNodeId(in, "node id");
+  node.created = in.I64();
+  node.static_view = vision::DecodeView(in);
+  memory::FeatureMemory memory = memory::DecodeMemory(in);
+  const uint64_t id_count = in.ReadCount(1, "feature ids");
+  std::vector<memory::FeatureId> ids;
+  ids.reserve(id_count);
+  memory::FeatureId id = 0;
+  for (uint64_t i = 0; i < id_count; ++i) {
+    const size_t at = in.offset();
+    const uint64_t delta = in.VarU64();
+    if (i > 0 && delta == 0) in.FailAt(at, "feature ids are not strictly ascending");
+    if (delta > std::numeric_limits<memory::FeatureId>::max() - id) in.FailAt(at, "feature id overflows");
+    id += delta;
+    ids.push_back(id);
+  }
+  vision::SphericalView features = vision::DecodeView(in);
+  const memory::FeatureId next_id = in.VarU64();
+  const size_t parts_end = in.offset();
+  try {
+    node.adaptive = AdaptiveView::FromParts(std::move(memory), std::move(ids), std::move(features), next_id);
+  } catch (const DataError& e) {
+    in.FailAt(parts_end, std::string("node ") + std::to_string(node.id) + ": " + e.what());
+  }
+  const uint64_t day_count = in.ReadCount(24, "day records");
+  node.days.reserve(day_count);
+  for (uint64_t i = 0; i < day_count; ++i) node.days.push_back(DecodeDay(in));
+  return node;
+}
+
+namespace {
+
+// Runs body(begin, end) over [0, n) split into contiguous ranges, one per
+// worker (at most 4, fewer for small n); rethrows the exception of the
+// lowest range that failed, so errors are reported as a serial loop would.
+template <class Body>
+void ParallelRanges(size_t n, const Body& body) {
+  const size_t hw = std::max(1u, std::thread::hardware_concurrency());
+  const size_t workers = std::min<size_t>({hw, 4, (n + 63) / 64});
+  if (workers <= 1) {
+    body(size_t{0}, n);
+    return;
+  }
+  std::vector<std::exception_ptr> errors(workers);
+  std::vector<std::thread> threads;
+  auto run = [&](size_t w) {
+    try {
+      body(n * w / workers, n * (w + 1) / workers);
+    } catch (...) {
+      errors[w] = std::current_exception();
+    }
+  };
+  for (size_t w = 1; w < workers; ++w) threads.emplace_back(run, w);
+  run(0);
+  for (std::thread& t : threads) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+}  // namespace
+
+ContainerWriter EncodeNodes(const HybridMap& map) {
+  std::vector<const MapNode*> nodes;
+  nodes.reserve(map.nodes.size());
+  for (const auto& [id, node] : map.nodes) nodes.push_back(&node);
+  std::vector<std::vector<uint8_t>> payloads(nodes.size());
+  ParallelRanges(nodes.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const MapNode& node = *nodes[i];
+      // Reserve roughly what two views of ORB features take, to avoid regrowth.
+      ByteWriter out(64 + 72 * (node.static_view.size() + node.adaptive.features().size()) +
+                     12 * node.adaptive.ids().size() + 64 * node.days.size());
+      EncodeNode(node, out);
+      payloads[i] = out.Take();
+    }
+  });
+  ContainerWriter writer(kNodesKind, kNodesVersion);
+  for (std::vector<uint8_t>& payload : payloads) writer.Add(kNodeTag, std::move(payload));
+  return writer;
+}
+
+void DecodeNodes(const Container& container, HybridMap& map) {
+  const std::vector<ContainerChunk>& chunks = container.chunks();
+  for (const ContainerChunk& chunk : chunks) {
+    if (chunk.tag != kNodeTag) {
+      throw DataError(container.Describe(chunk) + ": unexpected chunk (expected " +
+                      kNodeTag.Quoted() + ")");
+    }
+  }
+  // Nodes decode independently (the expensive part: views and bearings).
+  std::vector<MapNode> decoded(chunks.size());
+  ParallelRanges(chunks.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      ByteReader in = container.Reader(chunks[i]);
+      decoded[i] = DecodeNode(in);
+      in.ExpectEnd();
+    }
+  });
+  for (size_t i = 0; i < chunks.size(); ++i) {
+    const NodeId id = decoded[i].id;
+    if (!map.nodes.emplace(id, std::move(decoded[i])).second) {
+      throw DataError(container.Describe(chunks[i]) + ": node " + std::to_string(id) + " repeated");
+    }
+  }
+}
+
+ContainerWriter EncodeMapInfo(const HybridMap& map) {
+  ContainerWriter writer(kMapKind, kMapVersion);
+  {
+    ByteWriter out;
+    out.VarU64(static_cast<uint64_t>(map.memory_options.stm_stages));
+    out.VarU64(static_cast<uint64_t>(map.memory_options.ltm_stages));
+    writer.Add("MOPT", std::move(out));
+  }
+  {
+    ByteWriter out;
+    out.VarU64(map.applied_days.size());
+    for (int64_t day : map.applied_days) out.VarI64(day);
+    writer.Add("DAYS", std::move(out));
+  }
+  {
+    ByteWriter out;
+    out.String(map.teach_source);
+    out.I64(map.created);
+    writer.Add("META", std::move(out));
+  }
+  {
+    ByteWriter out(16 + 30 * map.graph.poses.size());
+    out.VarU64(map.graph.root);
+    out.VarU64(map.graph.poses.size());
+    for (const auto& [id, pose] : map.graph.poses) {
+      out.VarU64(id);
+      EncodePose(pose, out);
+    }
+    writer.Add("POSE", std::move(out));
+  }
+  {
+    ByteWriter out(16 + 110 * map.graph.edges.size());
+    out.VarU64(map.graph.edges.size());
+    for (const GraphEdge& e : map.graph.edges) {
+      out.VarU64(e.from);
+      out.VarU64(e.to);
+      out.U8(static_cast<uint8_t>(e.kind));
+      EncodePose(e.measurement, out);
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) out.F64(e.information(r, c));
+      }
+    }
+    writer.Add("EDGE", std::move(out));
+  }
+  return writer;
+}
+
+void DecodeMapInfo(const Container& container, HybridMap& map) {
+  {
+    ByteReader in = container.Reader("MOPT");
+    const size_t at = in.offset();
+    const uint64_t stm = in.VarU64();
+    const uint64_t ltm = in.VarU64();
+    if (stm < 1 || stm > memory::kMaxStages || ltm < 1 || ltm > memory::kMaxStages) {
+      in.FailAt(at, "memory stages " + std::to_string(stm) + "/" + std::to_string(ltm) +
+                        " outside [1, " + std::to_string(memory::kMaxStages) + "]");
+    }
+    map.memory_options.stm_stages = static_cast<int>(stm);
+    map.memory_options.ltm_stages = static_cast<int>(ltm);
+    in.ExpectEnd();
+  }
+  {
+    ByteReader in = container.Reader("DAYS");
+    const uint64_t n = in.ReadCount(1, "applied days");
+    map.applied_days.reserve(n);
+    for (uint64_t i = 0; i < n; ++i) map.applied_days.push_back(in.VarI64());
+    in.ExpectEnd();
+  }
+  {
+    ByteReader in = container.Reader("META");
+    map.teach_source = in.String(kMaxTeachSourceBytes);
+    map.created = in.I64();
+    in.ExpectEnd();
+  }
+  {
+    ByteReader in = container.Reader("POSE");
+    map.graph.root = ReadNodeId(in, "root id");
+    const uint64_t n = in.ReadCount(25, "poses");
+    for (uint64_t i = 0; i < n; ++i) {
+      const size_t at = in.offset();
+      const NodeId id = ReadNodeId(in, "node id");
+      const Pose2D pose = DecodePose(in);
+      if (!map.graph.poses.emplace(id, pose).second) {
+        in.FailAt(at, "pose of node " + std::to_string(id) + " repeated");
+      }
+    }
+    in.ExpectEnd();
+  }
+  {
+    ByteReader in = container.Reader("EDGE");
+    const uint64_t n = in.ReadCount(99, "edges");
+    map.graph.edges.reserve(n);
+    for (uint64_t i = 0; i < n; ++i) {
+      GraphEdge e;
+      e.from = ReadNodeId(in, "edge source");
+      e.to = ReadNodeId(in, "edge target");
+      const size_t kind_at = in.offset();
+      const uint8_t kind = in.U8();
+      if (kind > static_cast<uint8_t>(EdgeKind::kVisual)) {
+        in.FailAt(kind_at, "unknown edge kind " + std::to_string(kind));
+      }
+      e.kind = static_cast<EdgeKind>(kind);
+      e.measurement = DecodePose(in);
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) e.information(r, c) = ReadFinite(in, "information entry");
+      }
+      map.graph.edges.push_back(e);
+    }
+    in.ExpectEnd();
+  }
+}
+
+}  // namespace evermap::map::internal

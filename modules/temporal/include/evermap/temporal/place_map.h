@@ -1,0 +1,117 @@
+// The temporal occupancy map of one place: a spectral octree in the place
+// frame, the cells' FreMEn models and the reference cloud new observations
+// are registered to.
+//
+// Building (PlaceMapBuilder): every observation is ray cast (CastScan) and
+// each marked cell gets a sample at the observation time: 1 occupied,
+// 0 free. Finish() numbers the cells in key order and fits every cell with
+// spectral::SpectralArrayBuilder (the non-uniform FreMEn model over the
+// actual observation times, gaps left out) up to max_order components.
+// Because the components of a cell are kept by decreasing magnitude, the
+// order-k model is the first k components of the stored model, so orders
+// 0..max_order are all available from one array.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "evermap/core/time.h"
+#include "evermap/spectral/spectral_array.h"
+#include "evermap/temporal/frame.h"
+#include "evermap/temporal/spectral_octree.h"
+#include "evermap/temporal/temporal_options.h"
+
+namespace evermap::temporal {
+
+struct PlaceDef {
+  std::string name;
+  Pose2D pose;  // the place frame in the odometry/world frame
+};
+
+struct PlaceStats {
+  uint64_t frames = 0;         // observations inserted
+  uint64_t registered = 0;     // of them aligned by ICP (the rest: odometry)
+  uint64_t samples = 0;        // cell samples (occupied or free)
+  uint64_t occupied_samples = 0;
+  Ticks first = 0, last = 0;
+};
+
+class PlaceMap {
+ public:
+  PlaceMap(PlaceDef def, double resolution_m);
+
+  const PlaceDef& def() const { return def_; }
+  const std::string& name() const { return def_.name; }
+  const SpectralOcTree& tree() const { return *tree_; }
+  SpectralOcTree& tree() { return *tree_; }
+  const spectral::SpectralArray& cells() const { return cells_; }
+  const Cloud& reference_cloud() const { return reference_; }
+  const PlaceStats& stats() const { return stats_; }
+  size_t cell_count() const { return cells_.size(); }
+  int max_order() const { return max_order_; }
+
+  // p(t) of every cell (by cell index) with the first `order` components;
+  // order >= max_order() uses them all. out.size() must be cell_count().
+  void PredictAll(double t_s, int order, std::span<float> out) const;
+  std::vector<float> PredictAll(double t_s, int order) const;
+  // p(t) of some cells (faster than PredictAll for few cells).
+  void PredictCells(double t_s, int order, std::span<const uint32_t> cells, std::span<float> out) const;
+  // Period of the strongest component of a cell, 0 for a static cell.
+  double DominantPeriod(uint32_t cell) const;
+  // Packed key of every cell, by index (increasing: cells are numbered in key order).
+  std::vector<uint64_t> CellKeys() const;
+
+  // Memory held: octree nodes (OctoMap's count) and the spectral array.
+  size_t OctreeBytes() const { return tree_->memoryUsage(); }
+  size_t SpectralBytes() const { return cells_.MemoryBytes(); }
+
+ private:
+  friend class PlaceMapBuilder;
+  friend struct PlaceMapCodec;
+  PlaceDef def_;
+  std::unique_ptr<SpectralOcTree> tree_;
+  spectral::SpectralArray cells_;
+  Cloud reference_;
+  PlaceStats stats_;
+  int max_order_ = 0;
+};
+
+class PlaceMapBuilder {
+ public:
+  PlaceMapBuilder(PlaceDef def, const OctreeOptions& options);
+
+  const PlaceDef& def() const { return def_; }
+  const OctreeOptions& options() const { return options_; }
+  const SpectralOcTree& tree() const { return *tree_; }
+  size_t cell_count() const { return keys_.size(); }
+  bool has_reference() const { return !reference_.empty(); }
+  const Cloud& reference_cloud() const { return reference_; }
+  void SetReference(Cloud reference) { reference_ = std::move(reference); }
+
+  // Ray casts one observation (origin and points in the place frame) taken
+  // at `stamp` and records a sample for every cell it marks.
+  void Insert(Ticks stamp, const Eigen::Vector3f& origin, std::span<const Eigen::Vector3f> points,
+              bool registered = false);
+  // Fits the cell models. DataError if there are more than 2^31 cells.
+  PlaceMap Finish() const;
+
+ private:
+  struct Epoch {
+    Ticks stamp;
+    size_t begin;  // into samples_
+  };
+  PlaceDef def_;
+  OctreeOptions options_;
+  std::unique_ptr<SpectralOcTree> tree_;
+  std::vector<uint64_t> keys_;     // packed key by provisional index
+  std::vector<Epoch> epochs_;
+  std::vector<uint32_t> samples_;  // index << 1 | occupied
+  ScanCells scratch_;
+  Cloud reference_;
+  PlaceStats stats_;
+};
+
+}  // namespace evermap::temporal

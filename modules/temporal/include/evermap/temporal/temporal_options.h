@@ -1,0 +1,71 @@
+// Options of the temporal map's components, one struct each, read strictly
+// from ini/temporal.ini:
+//   [temporal_octree]        OctreeOptions        (cells and their models)
+//   [temporal_registration]  RegistrationOptions  (place assignment and ICP)
+//   [temporal_localisation]  LocalisationOptions  (Hamming place recognition)
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "evermap/spectral/nonuniform_model.h"
+
+namespace evermap::config {
+class IniSection;
+}
+
+namespace evermap::temporal {
+
+struct OctreeOptions {
+  double resolution_m = 1.0;      // cell edge (paper: 1 m; 0.05 m works)
+  double max_range_m = 5.0;       // longer returns mark free space up to here only
+  double min_range_m = 0.1;       // closer returns are dropped (sensor noise, robot body)
+  int range_image_decimation = 4; // RGB-D: keep every n-th pixel per axis (when no stored cloud)
+  int max_order = 4;              // spectral components kept per cell (orders 0..max selectable)
+  double base_period_s = 604800.0;  // FreMEn candidates T/1..T/K
+  int harmonics = 84;
+  double min_span_periods = 1.5;
+
+  // The spectral module's options of every cell model.
+  spectral::NonUniformOptions Spectral() const;
+
+  // Keys: resolution_m, max_range_m, min_range_m, range_image_decimation,
+  // max_order, base_period_s, harmonics, min_span_periods.
+  static OctreeOptions FromConfig(const config::IniSection& section);
+  std::optional<std::string> Validate() const;
+};
+
+struct RegistrationOptions {
+  bool icp = true;                   // false: trust odometry
+  double place_radius_m = 1.5;       // a frame belongs to the nearest place within this
+  double reference_voxel_m = 0.05;   // downsampling of a place's reference cloud
+  int icp_points = 600;              // source points used by ICP (evenly subsampled)
+  int max_iterations = 40;
+  double max_correspondence_m = 0.5; // first iteration
+  double min_correspondence_m = 0.08;  // reached by shrinking 20 % per iteration
+  double max_correction_m = 0.8;     // larger ICP corrections are rejected
+  double max_correction_deg = 25.0;
+  double min_inlier_fraction = 0.3;  // of the source points, at the final distance
+
+  // Keys: icp, place_radius_m, reference_voxel_m, icp_points, max_iterations,
+  // max_correspondence_m, min_correspondence_m, max_correction_m,
+  // max_correction_deg, min_inlier_fraction.
+  static RegistrationOptions FromConfig(const config::IniSection& section);
+  std::optional<std::string> Validate() const;
+};
+
+struct LocalisationOptions {
+  int min_common_cells = 20;  // fewer cells observed by both: the place cannot match
+  double occupied_threshold = 0.5;  // s'(t) = p(t) >= this
+  // The robot stands near one of the places: an ICP alignment to a place
+  // that needs a larger correction than this is rejected (the frame is then
+  // compared at the place pose itself).
+  double max_offset_m = 0.4;
+  double max_offset_deg = 10.0;
+
+  // Keys: min_common_cells, occupied_threshold, max_offset_m, max_offset_deg.
+  static LocalisationOptions FromConfig(const config::IniSection& section);
+  std::optional<std::string> Validate() const;
+};
+
+}  // namespace evermap::temporal

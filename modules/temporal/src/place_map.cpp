@@ -1,0 +1,122 @@
+#include "evermap/temporal/place_map.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "evermap/core/error.h"
+
+namespace evermap::temporal {
+
+PlaceMap::PlaceMap(PlaceDef def, double resolution_m)
+    : def_(std::move(def)), tree_(std::make_unique<SpectralOcTree>(resolution_m)) {}
+
+void PlaceMap::PredictAll(double t_s, int order, std::span<float> out) const {
+  if (out.size() != cells_.size()) throw UsageError("PlaceMap::PredictAll: output size mismatch");
+  if (order >= max_order_) {
+    cells_.PredictAll(t_s, out);
+    return;
+  }
+  std::vector<uint32_t> all(cells_.size());
+  std::iota(all.begin(), all.end(), 0u);
+  PredictCells(t_s, order, all, out);
+}
+
+std::vector<float> PlaceMap::PredictAll(double t_s, int order) const {
+  std::vector<float> out(cells_.size());
+  PredictAll(t_s, order, out);
+  return out;
+}
+
+void PlaceMap::PredictCells(double t_s, int order, std::span<const uint32_t> cells,
+                            std::span<float> out) const {
+  const spectral::CandidateSet& cand = cells_.candidates();
+  std::vector<double> cs(cand.size()), sn(cand.size());
+  cand.Phasors(t_s - cells_.t0_s(), cs.data(), sn.data());
+  for (size_t i = 0; i < cells.size(); ++i) {
+    double p = cells_.Gain(cells[i]);
+    if (order > 0) {
+      const std::vector<spectral::IndexedComponent> comps = cells_.ComponentsOf(cells[i]);
+      const size_t n = std::min(comps.size(), static_cast<size_t>(order));
+      for (size_t k = 0; k < n; ++k) p += comps[k].re * cs[comps[k].candidate] + comps[k].im * sn[comps[k].candidate];
+    }
+    out[i] = static_cast<float>(spectral::Clamp01(p));
+  }
+}
+
+double PlaceMap::DominantPeriod(uint32_t cell) const {
+  const auto comps = cells_.ComponentsOf(cell);
+  return comps.empty() ? 0.0 : cells_.candidates().periods_s()[comps.front().candidate];
+}
+
+std::vector<uint64_t> PlaceMap::CellKeys() const {
+  std::vector<uint64_t> keys(cells_.size(), 0);
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    const uint32_t c = it->cell();
+    if (c < keys.size()) keys[c] = PackKey(it.getKey());
+  }
+  return keys;
+}
+
+PlaceMapBuilder::PlaceMapBuilder(PlaceDef def, const OctreeOptions& options)
+    : def_(std::move(def)), options_(options),
+      tree_(std::make_unique<SpectralOcTree>(options.resolution_m)) {}
+
+void PlaceMapBuilder::Insert(Ticks stamp, const Eigen::Vector3f& origin,
+                             std::span<const Eigen::Vector3f> points, bool registered) {
+  CastScan(*tree_, origin, points, {options_.min_range_m, options_.max_range_m}, scratch_);
+  if (stats_.frames == 0) stats_.first = stamp;
+  stats_.first = std::min(stats_.first, stamp);
+  stats_.last = std::max(stats_.last, stamp);
+  ++stats_.frames;
+  if (registered) ++stats_.registered;
+  epochs_.push_back({stamp, samples_.size()});
+  auto mark = [&](uint64_t packed, uint32_t occupied) {
+    SpectralNode* node = tree_->Touch(UnpackKey(packed));
+    if (node->cell() == kNoCell) {
+      if (keys_.size() >= 0x7FFFFFFFu) throw DataError("place " + def_.name + ": more than 2^31 cells");
+      node->set_cell(static_cast<uint32_t>(keys_.size()));
+      keys_.push_back(packed);
+    }
+    samples_.push_back(node->cell() << 1 | occupied);
+  };
+  for (uint64_t k : scratch_.occupied.keys()) mark(k, 1);
+  for (uint64_t k : scratch_.free.keys()) mark(k, 0);
+  stats_.samples += scratch_.occupied.keys().size() + scratch_.free.keys().size();
+  stats_.occupied_samples += scratch_.occupied.keys().size();
+}
+
+PlaceMap PlaceMapBuilder::Finish() const {
+  PlaceMap map(def_, options_.resolution_m);
+  map.reference_ = reference_;
+  map.stats_ = stats_;
+  map.max_order_ = options_.max_order;
+  // Final numbering: key order, so a file lists the keys sorted.
+  const size_t n = keys_.size();
+  std::vector<uint32_t> by_key(n);
+  std::iota(by_key.begin(), by_key.end(), 0u);
+  std::sort(by_key.begin(), by_key.end(), [&](uint32_t a, uint32_t b) { return keys_[a] < keys_[b]; });
+  std::vector<uint32_t> final_index(n);
+  for (size_t i = 0; i < n; ++i) final_index[by_key[i]] = static_cast<uint32_t>(i);
+  for (size_t i = 0; i < n; ++i) map.tree_->Touch(UnpackKey(keys_[by_key[i]]))->set_cell(static_cast<uint32_t>(i));
+
+  // Epochs in time order (a rawlog may interleave sensors slightly).
+  std::vector<size_t> order(epochs_.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return epochs_[a].stamp < epochs_[b].stamp; });
+  spectral::SpectralArrayBuilder builder(n, options_.Spectral());
+  std::vector<spectral::StateValue> batch;
+  for (size_t e : order) {
+    const size_t begin = epochs_[e].begin;
+    const size_t end = e + 1 < epochs_.size() ? epochs_[e + 1].begin : samples_.size();
+    batch.clear();
+    for (size_t i = begin; i < end; ++i) {
+      batch.push_back({final_index[samples_[i] >> 1], static_cast<double>(samples_[i] & 1)});
+    }
+    builder.Add(ToUnixSeconds(epochs_[e].stamp), batch);
+  }
+  map.cells_ = builder.Finish(options_.max_order);
+  return map;
+}
+
+}  // namespace evermap::temporal
