@@ -97,7 +97,12 @@ void RunInfo(const InfoArgs& a, AppContext& ctx) {
   out << "  edges         " << m.graph.edges.size() << " (" << m.graph.edges.size() - visual << " odometry, "
       << visual << " visual)\n";
   out << "  applied days  " << m.applied_days.size();
-  if (!m.applied_days.empty()) out << " (" << m.applied_days.front() << " .. " << m.applied_days.back() << ")";
+  if (!m.applied_days.empty()) {
+    // Day numbers count days since MRPT's epoch (1601-01-01); show their dates.
+    auto date = [](int64_t day) { return FormatIsoUtc(day * 86400 * kTicksPerSecond).substr(0, 10); };
+    out << " (days " << m.applied_days.front() << " .. " << m.applied_days.back() << ": "
+        << date(m.applied_days.front()) << " .. " << date(m.applied_days.back()) << ")";
+  }
   out << "\n  files        ";
   for (const auto& f : manifest.files) out << " " << f.name << " " << HumanBytes(f.size) << ",";
   out << " total " << HumanBytes(total) << "\n";

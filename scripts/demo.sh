@@ -43,28 +43,16 @@ done
 echo
 for mode in static adaptive; do
   "$evermap" localise --quiet --map "$map" --rawlog "$EVERMAP_ROOT/rawlogs/route_day29.rawlog" \
-    --ini "$map_ini" --mode "$mode" --csv "$out/localise_day29_$mode.csv" --json \
-    >"$out/localise_day29_$mode.json"
+    --ini "$map_ini" --mode "$mode" --csv "$out/localise_day29_$mode.csv" | tail -n 1
 done
-"$evermap" localise --map "$map" --rawlog "$EVERMAP_ROOT/rawlogs/route_day29.rawlog" --ini "$map_ini" \
-  | tail -n 1
 for format in png 3dscene json; do
   ext=$format
   [ "$format" = 3dscene ] && ext=3Dscene
   "$evermap" map export --map "$map" --format "$format" -o "$out/office_map.$ext"
 done
-python3 - "$out" <<'PY' || true
-import json, sys
-out = sys.argv[1]
-for mode in ("static", "adaptive"):
-    j = json.load(open(f"{out}/localise_day29_{mode}.json"))
-    sims = [r["similarity"] for r in j["results"]]
-    print(f"day 29, {mode:8s} views: {j['localised']}/{j['panoramas']} panoramas localised, "
-          f"mean similarity {sum(sims) / max(1, len(sims)):.1f}")
-print("(two updates: new features are still in STM - with n = 3 STM stages they reach the LTM on the 4th "
-      "update, see tests/map/test_pipeline_sim.cpp for 10 days)")
-PY
-log "map: $map (bundle), $out/map_build.json, $out/localise_day29_*.{csv,json}, $out/office_map.*"
+echo "(after two updates the day's new features are still in STM: with n = 3 STM stages they reach"
+echo " the LTM on the 4th update; tests/map/test_pipeline_sim.cpp runs 10 days)"
+log "map: $map (bundle), $out/map_build.json, $out/localise_day29_*.csv, $out/office_map.*"
 for rawlog in "$EVERMAP_ROOT"/rawlogs/*.rawlog; do
   name=$(basename "$rawlog" .rawlog)
   echo

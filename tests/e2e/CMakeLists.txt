@@ -5,6 +5,7 @@ evermap_add_test(e2e
     test_rawlog_info_cli.cpp
     test_sim_cli.cpp
     test_spectral_cli.cpp
+    test_temporal_cli.cpp
     test_vision_cli.cpp
     ../vision/panorama_fixtures.cpp
   DEPS evermap::test_support nlohmann_json::nlohmann_json
