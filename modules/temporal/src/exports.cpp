@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -77,6 +78,41 @@ cv::Mat Upscale(const cv::Mat& img, int scale) {
   return out;
 }
 
+// The dynamics colour scale: hue by log period from 2 h (red) to one week
+// (blue), brightness by the component's amplitude.
+constexpr double kShortestPeriodS = 7200.0;
+constexpr double kLongestPeriodS = 604800.0;
+const cv::Vec3b kUnknownBgr(0, 0, 0);
+const cv::Vec3b kStaticBgr(90, 90, 90);
+
+cv::Vec3b PeriodColour(double period_s, double amplitude) {
+  const double lo = std::log(kShortestPeriodS), hi = std::log(kLongestPeriodS);
+  const double f = std::clamp((std::log(period_s) - lo) / (hi - lo), 0.0, 1.0);
+  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(f * 120.0, 255, std::clamp(80.0 + 350.0 * amplitude, 80.0, 255.0)));
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  return bgr.at<cv::Vec3b>(0, 0);
+}
+
+// One legend entry: a swatch and its label, left to right from `x`.
+int Swatch(cv::Mat& img, int x, int y, const cv::Vec3b& colour, const std::string& label) {
+  cv::rectangle(img, cv::Rect(x, y, 14, 14), cv::Scalar(colour[0], colour[1], colour[2]), cv::FILLED);
+  cv::rectangle(img, cv::Rect(x, y, 14, 14), cv::Scalar(200, 200, 200), 1);
+  cv::putText(img, label, cv::Point(x + 18, y + 12), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(20, 20, 20), 1,
+              cv::LINE_AA);
+  int baseline = 0;
+  return x + 18 + cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline).width + 12;
+}
+
+// `map` with a white legend band below it.
+cv::Mat WithLegend(const cv::Mat& map, int rows, const std::function<void(cv::Mat&, int)>& draw) {
+  const int width = std::max(map.cols, 420);
+  cv::Mat out(map.rows + rows, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  map.copyTo(out(cv::Rect(0, 0, map.cols, map.rows)));
+  draw(out, map.rows);
+  return out;
+}
+
 }  // namespace
 
 void WritePngSlice(const PlaceMap& place, std::span<const float> p, double z_m, const std::string& path) {
@@ -90,15 +126,20 @@ void WritePngSlice(const PlaceMap& place, std::span<const float> p, double z_m, 
     const auto v = static_cast<uint8_t>(std::lround(255.0 * (1.0 - p[it->cell()])));
     img.at<cv::Vec3b>(g.max[1] - k[1], k[0] - g.min[0]) = cv::Vec3b(v, v, v);  // north up
   }
-  WritePng(Upscale(img, g.scale), path);
+  WritePng(WithLegend(Upscale(img, g.scale), 24,
+                      [](cv::Mat& out, int y) {
+                        int x = Swatch(out, 6, y + 5, cv::Vec3b(0, 0, 0), "occupied (p = 1)");
+                        x = Swatch(out, x, y + 5, cv::Vec3b(255, 255, 255), "free (p = 0)");
+                        Swatch(out, x, y + 5, cv::Vec3b(160, 90, 60), "not in the map");
+                      }),
+           path);
 }
 
 void WriteDynamicsPng(const PlaceMap& place, const std::string& path) {
   const Grid g = Bounds(place);
-  cv::Mat img(g.h, g.w, CV_8UC3, cv::Scalar(0, 0, 0));
+  cv::Mat img(g.h, g.w, CV_8UC3, cv::Scalar(kUnknownBgr[0], kUnknownBgr[1], kUnknownBgr[2]));
   cv::Mat best_amp(g.h, g.w, CV_32F, cv::Scalar(-1.0f));
   const spectral::SpectralArray& cells = place.cells();
-  const double lo = std::log(7200.0), hi = std::log(604800.0);
   for (auto it = place.tree().begin_leafs(), end = place.tree().end_leafs(); it != end; ++it) {
     const octomap::OcTreeKey k = it.getKey();
     const uint32_t c = it->cell();
@@ -109,17 +150,25 @@ void WriteDynamicsPng(const PlaceMap& place, const std::string& path) {
     if (amp <= best_amp.at<float>(row, col)) continue;
     best_amp.at<float>(row, col) = amp;
     if (comps.empty()) {
-      img.at<cv::Vec3b>(row, col) = cv::Vec3b(90, 90, 90);
+      img.at<cv::Vec3b>(row, col) = kStaticBgr;
       continue;
     }
-    const double period = cells.candidates().periods_s()[comps[0].candidate];
-    const double f = std::clamp((std::log(period) - lo) / (hi - lo), 0.0, 1.0);
-    cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(f * 120.0, 255, std::clamp(80.0 + 350.0 * amp, 80.0, 255.0)));
-    cv::Mat bgr;
-    cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
-    img.at<cv::Vec3b>(row, col) = bgr.at<cv::Vec3b>(0, 0);
+    img.at<cv::Vec3b>(row, col) = PeriodColour(cells.candidates().periods_s()[comps[0].candidate], amp);
   }
-  WritePng(Upscale(img, g.scale), path);
+  // Legend: the period scale (brightest amplitude), then static and unknown.
+  WritePng(WithLegend(Upscale(img, g.scale), 44,
+                      [](cv::Mat& out, int y) {
+                        int x = 6;
+                        for (const auto& [period, name] : {std::pair{7200.0, "2 h"}, std::pair{21600.0, "6 h"},
+                                                           std::pair{86400.0, "1 day"},
+                                                           std::pair{302400.0, "3.5 days"},
+                                                           std::pair{604800.0, "1 week"}}) {
+                          x = Swatch(out, x, y + 5, PeriodColour(period, 1.0), name);
+                        }
+                        x = Swatch(out, 6, y + 25, kStaticBgr, "static");
+                        x = Swatch(out, x, y + 25, kUnknownBgr, "not in the map   (per x, y column: its strongest cell)");
+                      }),
+           path);
 }
 
 MemoryReport Measure(const PlaceMap& place) {
