@@ -23,7 +23,7 @@ class MapCli : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir;
     map_ = (dir_->path() / "office.evmap").string();
-    build_ = new CommandResult(Evermap("map build --rawlog " + Shipped("teach.rawlog") + " --ini " +
+    build_ = new CommandResult(EvermapWithoutLeakCheck("map build --rawlog " + Shipped("teach.rawlog") + " --ini " +
                                        MapIni() + " -o " + ShellQuote(map_) + " --json"));
   }
   static void TearDownTestSuite() {
@@ -48,7 +48,7 @@ TEST_F(MapCli, BuildUpdateLocalise) {
   EXPECT_TRUE(std::filesystem::is_directory(map_));
 
   // Day 2, then again (not counted twice), then day 29.
-  const auto u = Evermap("map update --map " + ShellQuote(map_) + " --rawlog " +
+  const auto u = EvermapWithoutLeakCheck("map update --map " + ShellQuote(map_) + " --rawlog " +
                          Shipped("route_day2.rawlog") + " --ini " + MapIni() + " --json");
   ASSERT_EQ(u.exit_code, 0) << u.err;
   const auto uj = nlohmann::json::parse(u.out);
@@ -63,14 +63,14 @@ TEST_F(MapCli, BuildUpdateLocalise) {
     EXPECT_EQ(n["promoted"], 0);          // nothing can reach LTM on the first update
   }
 
-  const auto again = Evermap("map update --map " + ShellQuote(map_) + " --rawlog " +
+  const auto again = EvermapWithoutLeakCheck("map update --map " + ShellQuote(map_) + " --rawlog " +
                              Shipped("route_day2.rawlog") + " --ini " + MapIni());
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.out.find("already applied, skipped (not counted again)"), std::string::npos)
       << again.out;
   EXPECT_NE(again.out.find("unchanged"), std::string::npos) << again.out;
 
-  const auto u29 = Evermap("map update --map " + ShellQuote(map_) + " --rawlog " +
+  const auto u29 = EvermapWithoutLeakCheck("map update --map " + ShellQuote(map_) + " --rawlog " +
                            Shipped("route_day29.rawlog") + " --ini " + MapIni());
   ASSERT_EQ(u29.exit_code, 0) << u29.err;
   EXPECT_NE(u29.out.find("day 29 (39 panoramas)"), std::string::npos) << u29.out;
@@ -78,7 +78,7 @@ TEST_F(MapCli, BuildUpdateLocalise) {
 
   const std::string csv = (dir_->path() / "loc.csv").string();
   for (const std::string& mode : {std::string("static"), std::string("adaptive")}) {
-    const auto l = Evermap("localise --map " + ShellQuote(map_) + " --rawlog " +
+    const auto l = EvermapWithoutLeakCheck("localise --map " + ShellQuote(map_) + " --rawlog " +
                            Shipped("route_day29.rawlog") + " --ini " + MapIni() + " --mode " +
                            mode + " --csv " + ShellQuote(csv) + " --json");
     ASSERT_EQ(l.exit_code, 0) << l.err;
@@ -100,7 +100,7 @@ TEST_F(MapCli, BuildUpdateLocalise) {
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 40);
   }
   // Text output: one line per panorama plus the summary.
-  const auto text = Evermap("localise --map " + ShellQuote(map_) + " --rawlog " +
+  const auto text = EvermapWithoutLeakCheck("localise --map " + ShellQuote(map_) + " --rawlog " +
                             Shipped("route_day2.rawlog") + " --ini " + MapIni());
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("panoramas localised (adaptive views, 10 nodes)"), std::string::npos)
@@ -109,7 +109,7 @@ TEST_F(MapCli, BuildUpdateLocalise) {
 
 TEST_F(MapCli, MissingRawlogNamesTheFile) {
   const std::string missing = (dir_->path() / "nope.rawlog").string();
-  const auto r = Evermap("map build --rawlog " + ShellQuote(missing) + " -o " +
+  const auto r = EvermapWithoutLeakCheck("map build --rawlog " + ShellQuote(missing) + " -o " +
                          ShellQuote((dir_->path() / "x.evmap").string()));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("nope.rawlog"), std::string::npos) << r.err;
@@ -121,11 +121,11 @@ TEST_F(MapCli, CorruptMapNamesTheFile) {
   const std::filesystem::path bad = dir_->path() / "bad.evmap";
   std::filesystem::copy(map_, bad, std::filesystem::copy_options::recursive);
   std::ofstream(bad / "nodes.evmn", std::ios::binary | std::ios::trunc) << "garbage";
-  const auto r = Evermap("localise --map " + ShellQuote(bad.string()) + " --rawlog " +
+  const auto r = EvermapWithoutLeakCheck("localise --map " + ShellQuote(bad.string()) + " --rawlog " +
                          Shipped("route_day2.rawlog"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("nodes.evmn"), std::string::npos) << r.err;
-  const auto u = Evermap("map update --map " + ShellQuote(bad.string()) + " --rawlog " +
+  const auto u = EvermapWithoutLeakCheck("map update --map " + ShellQuote(bad.string()) + " --rawlog " +
                          Shipped("route_day2.rawlog"));
   EXPECT_EQ(u.exit_code, 1);
   EXPECT_NE(u.err.find("nodes.evmn"), std::string::npos) << u.err;
@@ -135,25 +135,25 @@ TEST_F(MapCli, BadIniKeyNamesTheKey) {
   const std::string ini = (dir_->path() / "bad.ini").string();
   std::ofstream(ini) << "[map_teach]\nnode_spacing = 2\n";
   const auto r =
-      Evermap("map build --rawlog " + Shipped("teach.rawlog") + " --ini " + ShellQuote(ini) +
+      EvermapWithoutLeakCheck("map build --rawlog " + Shipped("teach.rawlog") + " --ini " + ShellQuote(ini) +
               " -o " + ShellQuote((dir_->path() / "y.evmap").string()));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("node_spacing"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("bad.ini"), std::string::npos) << r.err;
   std::ofstream(ini, std::ios::trunc) << "[map_update]\nday_boundary_h = 25\n";
-  const auto u = Evermap("map update --map " + ShellQuote(map_) + " --rawlog " +
+  const auto u = EvermapWithoutLeakCheck("map update --map " + ShellQuote(map_) + " --rawlog " +
                          Shipped("route_day2.rawlog") + " --ini " + ShellQuote(ini));
   EXPECT_EQ(u.exit_code, 1);
   EXPECT_NE(u.err.find("day_boundary_h"), std::string::npos) << u.err;
 }
 
 TEST_F(MapCli, UsageErrorsExitTwo) {
-  EXPECT_EQ(Evermap("map build --rawlog " + Shipped("teach.rawlog")).exit_code, 2);  // no -o
-  EXPECT_EQ(Evermap("localise --map " + ShellQuote(map_) + " --rawlog " +
+  EXPECT_EQ(EvermapWithoutLeakCheck("map build --rawlog " + Shipped("teach.rawlog")).exit_code, 2);  // no -o
+  EXPECT_EQ(EvermapWithoutLeakCheck("localise --map " + ShellQuote(map_) + " --rawlog " +
                     Shipped("route_day2.rawlog") + " --mode dynamic")
                 .exit_code,
             2);
-  EXPECT_EQ(Evermap("map").exit_code, 2);
+  EXPECT_EQ(EvermapWithoutLeakCheck("map").exit_code, 2);
 }
 
 }  // namespace

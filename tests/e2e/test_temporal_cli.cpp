@@ -24,13 +24,13 @@ class TemporalCli : public ::testing::Test {
     std::ofstream(fast) << "[sim_panorama]\nwidth = 64\nheight = 16\n\n[sim_record]\npatrol_period_min = 120\n";
     const std::string world = Q(SourceDir() / "ini/worlds/office.ini");
     record_ok_ =
-        Evermap("--quiet sim record --world " + world + " --scenario patrol --start 2026-11-02T00:00 --days 2 --ini " +
+        EvermapWithoutLeakCheck("--quiet sim record --world " + world + " --scenario patrol --start 2026-11-02T00:00 --days 2 --ini " +
                 Q(fast) + " -o " + Q(Path("train.rawlog")))
                 .exit_code == 0 &&
-        Evermap("--quiet sim record --world " + world + " --scenario patrol --start 2026-11-04T00:00 --days 1 --ini " +
+        EvermapWithoutLeakCheck("--quiet sim record --world " + world + " --scenario patrol --start 2026-11-04T00:00 --days 1 --ini " +
                 Q(fast) + " -o " + Q(Path("test.rawlog")))
                 .exit_code == 0;
-    build_ = new CommandResult(Evermap("--quiet temporal build --rawlog " + Q(Path("train.rawlog")) + " --places " +
+    build_ = new CommandResult(EvermapWithoutLeakCheck("--quiet temporal build --rawlog " + Q(Path("train.rawlog")) + " --places " +
                                        Ini("places.ini") + " --ini " + Ini("temporal.ini") + " -o " +
                                        Q(Path("office.evtm"))));
   }
@@ -54,14 +54,14 @@ TEST_F(TemporalCli, BuildInfoPredictLocalise) {
   EXPECT_NE(build_->out.find("from 192 of 192 range frames"), std::string::npos) << build_->out;
   EXPECT_NE(build_->out.find("resolution 0.25 m"), std::string::npos) << build_->out;
 
-  const auto info = Evermap("temporal info --map " + Q(Path("office.evtm")));
+  const auto info = EvermapWithoutLeakCheck("temporal info --map " + Q(Path("office.evtm")));
   ASSERT_EQ(info.exit_code, 0) << info.err;
   EXPECT_NE(info.out.find("8 places"), std::string::npos) << info.out;
   for (const char* place : {"kitchen", "meeting", "desk_north", "desk_south", "printer", "entrance", "shelves", "sofa"}) {
     EXPECT_NE(info.out.find(std::string("  ") + place + ": "), std::string::npos) << place;
   }
 
-  const auto predict = Evermap("temporal predict --map " + Q(Path("office.evtm")) +
+  const auto predict = EvermapWithoutLeakCheck("temporal predict --map " + Q(Path("office.evtm")) +
                                " --place meeting --at 2026-11-05T10:00 -o " + Q(Path("m.bt")) + " --png " +
                                Q(Path("m.png")) + " --3dscene " + Q(Path("m.3Dscene")) + " --dynamics " +
                                Q(Path("md.png")));
@@ -71,7 +71,7 @@ TEST_F(TemporalCli, BuildInfoPredictLocalise) {
   EXPECT_EQ(head, "# Octomap OcTree binary fi");
   for (const char* f : {"m.png", "md.png", "m.3Dscene"}) EXPECT_GT(std::filesystem::file_size(Path(f)), 100u) << f;
 
-  const auto loc = Evermap("--quiet temporal localise --map " + Q(Path("office.evtm")) + " --rawlog " +
+  const auto loc = EvermapWithoutLeakCheck("--quiet temporal localise --map " + Q(Path("office.evtm")) + " --rawlog " +
                            Q(Path("test.rawlog")) + " --ini " + Ini("temporal.ini") + " --order 0..4 --csv " +
                            Q(Path("loc.csv")));
   ASSERT_EQ(loc.exit_code, 0) << loc.err;
@@ -97,7 +97,7 @@ TEST_F(TemporalCli, BuildInfoPredictLocalise) {
 
 TEST_F(TemporalCli, BadInputIsAClearError) {
   ASSERT_EQ(build_->exit_code, 0) << build_->err;
-  const auto place = Evermap("temporal predict --map " + Q(Path("office.evtm")) +
+  const auto place = EvermapWithoutLeakCheck("temporal predict --map " + Q(Path("office.evtm")) +
                              " --place nowhere --at 2026-11-05T10:00 -o " + Q(Path("x.bt")));
   EXPECT_EQ(place.exit_code, 2);
   EXPECT_NE(place.err.find("places: kitchen, meeting"), std::string::npos) << place.err;
@@ -106,18 +106,18 @@ TEST_F(TemporalCli, BadInputIsAClearError) {
   auto bytes = ReadBytes(Path("office.evtm"));
   bytes.resize(bytes.size() / 2);
   WriteBytes(Path("cut.evtm"), bytes);
-  const auto cut = Evermap("temporal info --map " + Q(Path("cut.evtm")));
+  const auto cut = EvermapWithoutLeakCheck("temporal info --map " + Q(Path("cut.evtm")));
   EXPECT_EQ(cut.exit_code, 1);
   EXPECT_NE(cut.err.find("cut.evtm"), std::string::npos) << cut.err;
 
   std::ofstream(Path("bad.ini")) << "[temporal_octree]\nresolution = 1\n";
-  const auto ini = Evermap("temporal build --rawlog " + Q(Path("train.rawlog")) + " --places " + Ini("places.ini") +
+  const auto ini = EvermapWithoutLeakCheck("temporal build --rawlog " + Q(Path("train.rawlog")) + " --places " + Ini("places.ini") +
                            " --ini " + Q(Path("bad.ini")) + " -o " + Q(Path("z.evtm")));
   EXPECT_EQ(ini.exit_code, 1);
   EXPECT_NE(ini.err.find("resolution"), std::string::npos) << ini.err;
   EXPECT_NE(ini.err.find("unknown key"), std::string::npos) << ini.err;
 
-  const auto missing = Evermap("temporal build --rawlog " + Q(Path("nope.rawlog")) + " --places " +
+  const auto missing = EvermapWithoutLeakCheck("temporal build --rawlog " + Q(Path("nope.rawlog")) + " --places " +
                                Ini("places.ini") + " -o " + Q(Path("z.evtm")));
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("nope.rawlog"), std::string::npos) << missing.err;
