@@ -1,9 +1,12 @@
 // The simulator on the shipped office world (ini/worlds/office.ini): what
 // one patrol visit costs, piece by piece — the scene at a time, building its
-// renderer, the panorama and the RGB-D frame from a route node.
+// renderer, the panorama and the RGB-D frame from a route node (and, as the
+// cost varies with what the camera sees, the mean over all route nodes).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "evermap/core/time.h"
 #include "evermap/sim/environment.h"
@@ -56,6 +59,44 @@ void BM_OfficeRgbd(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(renderer.RenderRgbd(pose, rgbd.camera, rgbd.max_range_m));
 }
 BENCHMARK(BM_OfficeRgbd)->Unit(benchmark::kMillisecond);
+
+// Camera at every route node, facing the next node: the frames of a route.
+std::vector<Eigen::Isometry3d> RoutePoses(double height_m) {
+  const auto& route = Office().route();
+  std::vector<Eigen::Isometry3d> poses;
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    const Eigen::Vector2d step = route[(i + 1) % route.size()].xy - route[i].xy;
+    const double yaw = std::atan2(step.y(), step.x());
+    poses.push_back(evermap::sim::MountPose({route[i].xy.x(), route[i].xy.y(), yaw}, 0.0, height_m));
+  }
+  return poses;
+}
+
+// One frame per iteration, cycling through the route's poses.
+void BM_OfficeRgbdRoute(benchmark::State& state) {
+  const evermap::sim::Renderer renderer(Office().SceneAt(kTuesdayMorning));
+  const evermap::sim::RgbdOptions rgbd;
+  const auto poses = RoutePoses(rgbd.mount_height_m);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(renderer.RenderRgbd(poses[i], rgbd.camera, rgbd.max_range_m));
+    i = (i + 1) % poses.size();
+  }
+}
+BENCHMARK(BM_OfficeRgbdRoute)->Unit(benchmark::kMillisecond);
+
+void BM_OfficePanoramaRoute(benchmark::State& state) {
+  const evermap::sim::Renderer renderer(Office().SceneAt(kTuesdayMorning));
+  const evermap::sim::PanoramaOptions pano;
+  const auto camera = pano.Camera();
+  const auto poses = RoutePoses(pano.mount_height_m);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(renderer.RenderPanorama(poses[i], camera));
+    i = (i + 1) % poses.size();
+  }
+}
+BENCHMARK(BM_OfficePanoramaRoute)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -49,14 +49,19 @@ EmbreeScene::EmbreeScene(const std::vector<Box>& boxes) {
   try {
     scene_ = rtcNewScene(device_);
     Check(device_, "create a scene");
-    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    // MEDIUM, not HIGH: HIGH adds spatial splits, which pay off for long
+    // thin triangles but not for boxes. Measured on the office (20 camera
+    // poses along the route, frames of both builds interleaved): RGB-D and
+    // panorama frames ~15 % faster, and the BVH builds in 2.9 ms, not 6.6.
+    constexpr RTCBuildQuality kQuality = RTC_BUILD_QUALITY_MEDIUM;
+    rtcSetSceneBuildQuality(scene_, kQuality);
     // No RTC_SCENE_FLAG_ROBUST: it costs ~20 % of the traversal time and is
     // not needed for determinism; closed rooms show no holes at shared edges
     // (test ClosedRoomHasNoHolesAtEdges).
     if (!boxes.empty()) {
       RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_QUAD);
       Check(device_, "create the box geometry");
-      rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
+      rtcSetGeometryBuildQuality(geom, kQuality);
       auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
           geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 8 * boxes.size()));
       auto* quads = static_cast<unsigned*>(rtcSetNewGeometryBuffer(

@@ -6,8 +6,7 @@
 // order, see box_geometry.h). One process-wide device (created on first
 // use) runs with threads=1 so every build is
 // deterministic and never oversubscribes the machine; the scene is built
-// with RTC_BUILD_QUALITY_HIGH (a better BVH for the many frames cast into
-// one scene).
+// with RTC_BUILD_QUALITY_MEDIUM (see embree_scene.cpp for why not HIGH).
 //
 // Failure: any Embree error during construction throws evermap::Error with
 // Embree's error code and message. After construction the object is
