@@ -61,7 +61,7 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
   j["optimiser"] = r.optimiser_summary;
   nlohmann::json nodes = nlohmann::json::array();
   for (const auto& [id, node] : taught.map.nodes) {
-    const map::Pose2D& p = taught.map.graph.poses.at(id);
+    const evermap::Pose2D& p = taught.map.graph.poses.at(id);
     nodes.push_back({{"id", id},
                      {"time", FormatIsoUtc(node.created)},
                      {"x", p.x},

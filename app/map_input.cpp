@@ -45,14 +45,14 @@ KeyframeRead ReadKeyframes(const std::string& rawlog, const std::string& label,
                            AppContext& ctx) {
   KeyframeRead out;
   vision::FeatureExtractor extractor(features);
-  std::optional<map::Pose2D> odometry;
+  std::optional<evermap::Pose2D> odometry;
   ProgressLine progress("reading " + rawlog, 0, ctx.ShowProgress(), " panoramas");
   io::ReadObservations(
       rawlog, io::RawlogScanOptions{},
       [&](uint64_t, const std::shared_ptr<mrpt::obs::CObservation>& obs) {
         ++out.observations;
         if (const auto* o = dynamic_cast<const mrpt::obs::CObservationOdometry*>(obs.get())) {
-          odometry = map::Pose2D{o->odometry.x(), o->odometry.y(), o->odometry.phi()};
+          odometry = evermap::Pose2D{o->odometry.x(), o->odometry.y(), o->odometry.phi()};
           return;
         }
         const auto* img = dynamic_cast<const mrpt::obs::CObservationImage*>(obs.get());
@@ -74,7 +74,7 @@ KeyframeRead ReadKeyframes(const std::string& rawlog, const std::string& label,
         }
         map::Keyframe k;
         k.stamp = obs->timestamp.time_since_epoch().count();
-        k.odometry = odometry.value_or(map::Pose2D{});
+        k.odometry = odometry.value_or(evermap::Pose2D{});
         try {
           k.view = vision::ViewFromObservation(*img, *camera, extractor);
         } catch (const DataError& e) {

@@ -54,7 +54,7 @@ void RunInfo(const InfoArgs& a, AppContext& ctx) {
   }
   nlohmann::json nodes = nlohmann::json::array();
   for (const auto& [id, node] : m.nodes) {
-    const map::Pose2D& p = m.graph.poses.at(id);
+    const evermap::Pose2D& p = m.graph.poses.at(id);
     nodes.push_back({{"id", id},
                      {"x", p.x},
                      {"y", p.y},

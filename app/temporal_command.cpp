@@ -244,8 +244,8 @@ void RunInfo(const std::string& path) {
     PrintMemory(p);
     if (p.stats().frames > 0) {
       std::cout << "    observed " << FormatIsoUtc(p.stats().first) << " .. " << FormatIsoUtc(p.stats().last)
-                << ", place pose (" << p.def().pose.x_m << ", " << p.def().pose.y_m << ", "
-                << Fmt("%.1f", p.def().pose.yaw_rad * 180 / 3.141592653589793) << " deg)\n";
+                << ", place pose (" << p.def().pose.x << ", " << p.def().pose.y << ", "
+                << Fmt("%.1f", p.def().pose.yaw * 180 / 3.141592653589793) << " deg)\n";
     }
   }
 }

@@ -27,12 +27,12 @@ std::vector<map::Keyframe> ReadKeyframes(const std::string& name) {
   const vision::EquirectCamera camera(1024, 320, -0.5235987755982988, 0.7853981633974483);
   vision::FeatureExtractor extractor(vision::FeatureOptions{});
   std::vector<map::Keyframe> out;
-  std::optional<map::Pose2D> odometry;
+  std::optional<evermap::Pose2D> odometry;
   io::ReadObservations(
       std::string(EVERMAP_SOURCE_DIR) + "/rawlogs/" + name, io::RawlogScanOptions{},
       [&](uint64_t, const std::shared_ptr<mrpt::obs::CObservation>& obs) {
         if (const auto* o = dynamic_cast<const mrpt::obs::CObservationOdometry*>(obs.get())) {
-          odometry = map::Pose2D{o->odometry.x(), o->odometry.y(), o->odometry.phi()};
+          odometry = evermap::Pose2D{o->odometry.x(), o->odometry.y(), o->odometry.phi()};
         } else if (const auto* i = dynamic_cast<const mrpt::obs::CObservationImage*>(obs.get())) {
           if (obs->sensorLabel != "PANO" || !odometry) return;
           out.push_back({obs->timestamp.time_since_epoch().count(), *odometry,

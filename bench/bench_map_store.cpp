@@ -71,7 +71,7 @@ map::PoseGraph NoisyLoops(int laps, int per_lap, uint64_t seed) {
   std::normal_distribution<double> xy(0.0, 0.02);
   std::normal_distribution<double> yaw(0.0, 0.005);
   map::PoseGraph g;
-  std::vector<map::Pose2D> truth;
+  std::vector<evermap::Pose2D> truth;
   const int n = laps * per_lap;
   for (int i = 0; i < n; ++i) {
     const double a = 2 * M_PI * i / per_lap;
@@ -84,21 +84,21 @@ map::PoseGraph NoisyLoops(int laps, int per_lap, uint64_t seed) {
     map::GraphEdge e;
     e.from = static_cast<map::NodeId>(i - 1);
     e.to = static_cast<map::NodeId>(i);
-    map::Pose2D z = map::Between(truth[i - 1], truth[i]);
+    evermap::Pose2D z = evermap::Between(truth[i - 1], truth[i]);
     z.x += xy(rng);
     z.y += xy(rng);
     z.yaw += yaw(rng);
     e.measurement = z;
     e.information = Eigen::Vector3d(2500, 2500, 40000).asDiagonal();
     g.edges.push_back(e);
-    g.poses[e.to] = map::Compose(g.poses[e.from], z);
+    g.poses[e.to] = evermap::Compose(g.poses[e.from], z);
   }
   for (int i = 0; i + per_lap < n; ++i) {
     map::GraphEdge e;
     e.from = static_cast<map::NodeId>(i);
     e.to = static_cast<map::NodeId>(i + per_lap);
     e.kind = map::EdgeKind::kVisual;
-    e.measurement = map::Between(truth[i], truth[i + per_lap]);
+    e.measurement = evermap::Between(truth[i], truth[i + per_lap]);
     e.information = Eigen::Vector3d(400, 400, 400).asDiagonal();
     g.edges.push_back(e);
   }

@@ -8,6 +8,7 @@ evermap_add_module(core
     src/ini.cpp
     src/logging.cpp
     src/options.cpp
+    src/pose2d.cpp
     src/progress.cpp
     src/sha256.cpp
     src/text.cpp

@@ -6,7 +6,6 @@
 set(EVERMAP_MAP_TYPE_SOURCES
   src/adaptive_view.cpp
   src/hybrid_map.cpp
-  src/pose2d.cpp
 )
 
 # Pose-graph optimisation (Ceres), .graph files (MRPT), the map bundle.

@@ -5,6 +5,7 @@ evermap_add_test(core
     test_container.cpp
     test_ini.cpp
     test_options.cpp
+    test_pose2d.cpp
     test_progress.cpp
     test_sha256.cpp
     test_text.cpp

@@ -37,7 +37,7 @@ TEST(MapExport, JsonSummaryContent) {
   auto node_it = m.nodes.begin();
   for (const auto& jn : j.at("nodes")) {
     const map::MapNode& n = node_it->second;
-    const map::Pose2D& p = m.graph.poses.at(n.id);
+    const evermap::Pose2D& p = m.graph.poses.at(n.id);
     EXPECT_EQ(jn.at("id"), n.id);
     EXPECT_DOUBLE_EQ(jn.at("pose").at("x").get<double>(), p.x);
     EXPECT_NEAR(jn.at("pose").at("yaw_deg").get<double>(), p.yaw * 180 / M_PI, 1e-9);
@@ -139,7 +139,7 @@ TEST(MapExport, SceneLoadsBackWithMrpt) {
         scene.getByName("features " + std::to_string(id)));
     ASSERT_TRUE(cloud) << id;
     EXPECT_EQ(cloud->size(), node.adaptive.memory().size()) << "LTM + STM points";
-    const map::Pose2D& p = m.graph.poses.at(id);
+    const evermap::Pose2D& p = m.graph.poses.at(id);
     // Every point on the sphere around the node's camera; the first stored
     // feature where its bearing, turned by the yaw, points.
     for (size_t i = 0; i < cloud->size(); ++i) {

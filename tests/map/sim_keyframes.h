@@ -8,7 +8,7 @@
 
 #include "evermap/core/time.h"
 #include "evermap/map/keyframe.h"
-#include "evermap/map/pose2d.h"
+#include "evermap/core/pose2d.h"
 #include "evermap/vision/features.h"
 
 namespace evermap::map::testing {

@@ -120,7 +120,7 @@ map::HybridMap MakeSyntheticMap(const SyntheticMapSpec& spec) {
       e.from = previous;
       e.to = id;
       e.kind = map::EdgeKind::kOdometry;
-      e.measurement = map::Between(m.graph.poses.at(previous), pose);
+      e.measurement = evermap::Between(m.graph.poses.at(previous), pose);
       e.information = Eigen::Vector3d(400.0, 400.0, 2500.0).asDiagonal();
       e.information(0, 1) = e.information(1, 0) = 12.5;
       m.graph.edges.push_back(e);
@@ -134,7 +134,7 @@ map::HybridMap MakeSyntheticMap(const SyntheticMapSpec& spec) {
     e.from = static_cast<NodeId>(10 + 2 * i);
     e.to = static_cast<NodeId>(10 + 2 * (i + 2));
     e.kind = map::EdgeKind::kVisual;
-    e.measurement = map::Between(m.graph.poses.at(e.from), m.graph.poses.at(e.to));
+    e.measurement = evermap::Between(m.graph.poses.at(e.from), m.graph.poses.at(e.to));
     e.information = Eigen::Vector3d(100.0, 100.0, 900.0).asDiagonal();
     m.graph.edges.push_back(e);
   }

@@ -46,7 +46,7 @@ TEST(MapFile, RoundTripKeepsCellsModelsAndPlaces) {
     EXPECT_EQ(pa.CellKeys(), pb.CellKeys());
     EXPECT_EQ(pa.reference_cloud(), pb.reference_cloud());
     EXPECT_EQ(pa.stats().samples, pb.stats().samples);
-    EXPECT_DOUBLE_EQ(pa.def().pose.yaw_rad, pb.def().pose.yaw_rad);
+    EXPECT_DOUBLE_EQ(pa.def().pose.yaw, pb.def().pose.yaw);
     const double t = ToUnixSeconds(ParseIsoUtc("2026-11-17T10:00"));
     EXPECT_EQ(pa.PredictAll(t, 4), pb.PredictAll(t, 4));
     EXPECT_EQ(pa.PredictAll(t, 1), pb.PredictAll(t, 1));
@@ -88,8 +88,8 @@ TEST(Places, ShippedPlacesIniHasTheEightOfficePlaces) {
   const std::vector<PlaceDef> places = LoadPlaces(ini);
   ASSERT_EQ(places.size(), 8u);
   EXPECT_EQ(places[0].name, "kitchen");
-  EXPECT_DOUBLE_EQ(places[0].pose.x_m, 3.0);
-  EXPECT_NEAR(places[0].pose.yaw_rad, 1.5707963267948966, 1e-12);
+  EXPECT_DOUBLE_EQ(places[0].pose.x, 3.0);
+  EXPECT_NEAR(places[0].pose.yaw, 1.5707963267948966, 1e-12);
 }
 
 TEST(Places, StrictReading) {

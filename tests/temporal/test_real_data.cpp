@@ -103,7 +103,7 @@ TEST(RealData, TelecomLaserLoopGivesPlausibleCounts) {
                     if (!f.odometry) return;  // before the first odometry increment
                     const Pose2D pose = *f.odometry;
                     const Cloud pts = TransformCloud(f.PointsOnRobot(), pose);
-                    const Eigen::Vector3f origin = (pose.ToIsometry() * f.sensor_on_robot.translation()).cast<float>();
+                    const Eigen::Vector3f origin = (ToIsometry(pose) * f.sensor_on_robot.translation()).cast<float>();
                     b.Insert(f.stamp, origin, pts);
                     ++frames;
                   });

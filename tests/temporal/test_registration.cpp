@@ -41,13 +41,13 @@ TEST(Icp, RecoversTwentyCentimetresAndFiveDegrees) {
   const PointIndex index(VoxelDownsample(target, 0.05));
   const Pose2D truth{0.2, 0.0, 5.0 * std::numbers::pi / 180};
   // The robot really stood at `truth`: its scan is the room seen from there.
-  const Cloud source = TransformCloud(target, truth.Inverse());
+  const Cloud source = TransformCloud(target, Inverse(truth));
   RegistrationOptions o;
   const IcpResult r = AlignPlanar(index, source, Pose2D{}, o);
   ASSERT_TRUE(r.converged) << r.reason;
-  EXPECT_NEAR(r.pose.x_m, truth.x_m, 0.01);
-  EXPECT_NEAR(r.pose.y_m, truth.y_m, 0.01);
-  EXPECT_NEAR(r.pose.yaw_rad, truth.yaw_rad, 0.3 * std::numbers::pi / 180);
+  EXPECT_NEAR(r.pose.x, truth.x, 0.01);
+  EXPECT_NEAR(r.pose.y, truth.y, 0.01);
+  EXPECT_NEAR(r.pose.yaw, truth.yaw, 0.3 * std::numbers::pi / 180);
   EXPECT_LT(r.rms_m, 0.03);
   EXPECT_GT(r.inlier_fraction, 0.9);
 }
@@ -56,11 +56,11 @@ TEST(Icp, DiagonalOffsetAndNegativeTurnToo) {
   const Cloud target = Room();
   const PointIndex index(VoxelDownsample(target, 0.05));
   const Pose2D truth{-0.14, 0.14, -5.0 * std::numbers::pi / 180};
-  const IcpResult r = AlignPlanar(index, TransformCloud(target, truth.Inverse()), Pose2D{}, {});
+  const IcpResult r = AlignPlanar(index, TransformCloud(target, Inverse(truth)), Pose2D{}, {});
   ASSERT_TRUE(r.converged) << r.reason;
-  EXPECT_NEAR(r.pose.x_m, truth.x_m, 0.01);
-  EXPECT_NEAR(r.pose.y_m, truth.y_m, 0.01);
-  EXPECT_NEAR(r.pose.yaw_rad, truth.yaw_rad, 0.3 * std::numbers::pi / 180);
+  EXPECT_NEAR(r.pose.x, truth.x, 0.01);
+  EXPECT_NEAR(r.pose.y, truth.y, 0.01);
+  EXPECT_NEAR(r.pose.yaw, truth.yaw, 0.3 * std::numbers::pi / 180);
 }
 
 TEST(Icp, RejectsAlignmentToAnUnrelatedCloud) {
@@ -70,14 +70,6 @@ TEST(Icp, RejectsAlignmentToAnUnrelatedCloud) {
   const IcpResult r = AlignPlanar(index, far, Pose2D{}, {});
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.reason, "too few inliers");
-}
-
-TEST(Pose2D, ComposeAndInverse) {
-  const Pose2D a{1.0, 2.0, 0.7}, b{-0.5, 0.3, -1.2};
-  const Pose2D c = a.Inverse().Compose(a.Compose(b));
-  EXPECT_NEAR(c.x_m, b.x_m, 1e-12);
-  EXPECT_NEAR(c.y_m, b.y_m, 1e-12);
-  EXPECT_NEAR(c.yaw_rad, b.yaw_rad, 1e-12);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ json PerStage(const memory::FeatureMemory& memory, memory::Store store, int stag
   return counts;
 }
 
-json NodeJson(const map::MapNode& node, const map::Pose2D& pose, const memory::MemoryOptions& options) {
+json NodeJson(const map::MapNode& node, const evermap::Pose2D& pose, const memory::MemoryOptions& options) {
   const memory::FeatureMemory& memory = node.adaptive.memory();
   json days = json::array();
   for (const map::DayRecord& d : node.days) {

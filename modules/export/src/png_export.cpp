@@ -86,8 +86,8 @@ std::vector<uint8_t> RenderTopViewPng(const map::HybridMap& map, const TopViewOp
   }
   // Edges: odometry solid grey, visual blue.
   for (const map::GraphEdge& e : map.graph.edges) {
-    const map::Pose2D& a = map.graph.poses.at(e.from);
-    const map::Pose2D& b = map.graph.poses.at(e.to);
+    const evermap::Pose2D& a = map.graph.poses.at(e.from);
+    const evermap::Pose2D& b = map.graph.poses.at(e.to);
     const bool visual = e.kind == map::EdgeKind::kVisual;
     cv::line(image, Round(px(a.x, a.y)), Round(px(b.x, b.y)), visual ? kVisual : kOdometry, visual ? 1 : 2,
              cv::LINE_AA);
@@ -95,7 +95,7 @@ std::vector<uint8_t> RenderTopViewPng(const map::HybridMap& map, const TopViewOp
   // Nodes: a disc, a heading tick, "<id> L<ltm>/S<stm>".
   const int radius = std::max(3, static_cast<int>(std::lround(0.12 * size.pixels_per_m)));
   for (const auto& [id, node] : map.nodes) {
-    const map::Pose2D& p = map.graph.poses.at(id);
+    const evermap::Pose2D& p = map.graph.poses.at(id);
     const cv::Point centre = Round(px(p.x, p.y));
     cv::circle(image, centre, radius, kNode, cv::FILLED, cv::LINE_AA);
     const double tick = 2.5 * radius / size.pixels_per_m;

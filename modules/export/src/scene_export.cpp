@@ -52,8 +52,8 @@ std::vector<uint8_t> EncodeMapScene(const map::HybridMap& map, const SceneExport
   visual->setColor_u8(40, 90, 230);
   visual->setLineWidth(1.5f);
   for (const map::GraphEdge& e : map.graph.edges) {
-    const map::Pose2D& a = map.graph.poses.at(e.from);
-    const map::Pose2D& b = map.graph.poses.at(e.to);
+    const evermap::Pose2D& a = map.graph.poses.at(e.from);
+    const evermap::Pose2D& b = map.graph.poses.at(e.to);
     auto& lines = e.kind == map::EdgeKind::kVisual ? visual : odometry;
     const double z = e.kind == map::EdgeKind::kVisual ? 0.05 : 0.02;
     lines->appendLine(a.x, a.y, z, b.x, b.y, z);
@@ -63,7 +63,7 @@ std::vector<uint8_t> EncodeMapScene(const map::HybridMap& map, const SceneExport
 
   const double h = options.node_size_m / 2;
   for (const auto& [id, node] : map.nodes) {
-    const map::Pose2D& pose = map.graph.poses.at(id);
+    const evermap::Pose2D& pose = map.graph.poses.at(id);
     auto box = mrpt::opengl::CBox::Create(mrpt::math::TPoint3D(-h, -h, 0.0), mrpt::math::TPoint3D(h, h, 2 * h));
     box->setPose(mrpt::poses::CPose3D(pose.x, pose.y, 0.0, pose.yaw, 0, 0));
     box->setColor_u8(220, 40, 40);

@@ -21,7 +21,8 @@
 namespace evermap::map {
 namespace {
 
-// a wrapped into [-pi, pi); works on doubles and Ceres Jets.
+// a wrapped into [-pi, pi) inside the cost functions (Ceres Jets); results
+// are wrapped with WrapToPi.
 template <typename T>
 T WrapAngle(const T& a) {
   using std::floor;
@@ -255,8 +256,7 @@ GraphOptimiserSummary OptimisePoseGraph(PoseGraph& graph, const GraphOptimiserOp
     Pose2D& p = graph.poses[ids[i]];
     p.x = positions[i][0];
     p.y = positions[i][1];
-    p.yaw = WrapAngle(yaws[i]);
-    if (p.yaw >= M_PI) p.yaw -= 2.0 * M_PI;
+    p.yaw = WrapToPi(yaws[i]);
   }
   return result;
 }

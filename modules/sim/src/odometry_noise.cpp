@@ -1,26 +1,18 @@
 #include "evermap/sim/odometry_noise.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "evermap/core/pose2d.h"
 
 namespace evermap::sim {
 namespace {
-double Wrap(double a) {
-  a = std::remainder(a, 2 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2 * std::numbers::pi : a;
-}
+evermap::Pose2D ToPose(const Pose2& p) { return {p.x(), p.y(), p.z()}; }
+Pose2 ToVector(const evermap::Pose2D& p) { return {p.x, p.y, p.yaw}; }
 }  // namespace
 
-Pose2 Compose(const Pose2& a, const Pose2& b) {
-  const double c = std::cos(a.z()), s = std::sin(a.z());
-  return {a.x() + c * b.x() - s * b.y(), a.y() + s * b.x() + c * b.y(), Wrap(a.z() + b.z())};
-}
+Pose2 Compose(const Pose2& a, const Pose2& b) { return ToVector(evermap::Compose(ToPose(a), ToPose(b))); }
 
-Pose2 Between(const Pose2& from, const Pose2& to) {
-  const double c = std::cos(from.z()), s = std::sin(from.z());
-  const double dx = to.x() - from.x(), dy = to.y() - from.y();
-  return {c * dx + s * dy, -s * dx + c * dy, Wrap(to.z() - from.z())};
-}
+Pose2 Between(const Pose2& from, const Pose2& to) { return ToVector(evermap::Between(ToPose(from), ToPose(to))); }
 
 OdometryNoise::OdometryNoise(const OdometryNoiseOptions& options, std::uint64_t seed)
     : options_(options), rng_(seed) {}
@@ -39,7 +31,7 @@ Pose2 OdometryNoise::SampleError(double distance_m, double turn_rad) {
 
 Pose2 OdometryNoise::Corrupt(const Pose2& inc) {
   const Pose2 e = SampleError(std::hypot(inc.x(), inc.y()), inc.z());
-  return {inc.x() + e.x(), inc.y() + e.y(), Wrap(inc.z() + e.z())};
+  return {inc.x() + e.x(), inc.y() + e.y(), WrapToPi(inc.z() + e.z())};
 }
 
 }  // namespace evermap::sim

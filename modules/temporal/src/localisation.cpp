@@ -28,7 +28,7 @@ std::vector<PlaceObservation> Localiser::Observe(const RangeFrame& frame) const 
     o.icp = AlignPlanar(*references_[i], robot, Pose2D{}, registration_);
     const Pose2D pose = o.icp.pose;
     const Cloud placed = TransformCloud(robot, pose);
-    const Eigen::Vector3f origin = (pose.ToIsometry() * frame.sensor_on_robot.translation()).cast<float>();
+    const Eigen::Vector3f origin = (ToIsometry(pose) * frame.sensor_on_robot.translation()).cast<float>();
     CastScan(place.tree(), origin, placed, {map_.octree.min_range_m, map_.octree.max_range_m}, cells);
     auto add = [&](const KeySet& set, uint8_t occ) {
       for (uint64_t k : set.keys()) {

@@ -8,7 +8,7 @@
 namespace evermap::temporal {
 
 Cloud TransformCloud(const Cloud& points, const Pose2D& pose) {
-  const Eigen::Isometry3f t = pose.ToIsometry().cast<float>();
+  const Eigen::Isometry3f t = ToIsometry(pose).cast<float>();
   Cloud out;
   out.reserve(points.size());
   for (const Eigen::Vector3f& p : points) out.push_back(t * p);
@@ -32,7 +32,7 @@ int TemporalMapBuilder::AssignPlace(const Pose2D& odo) const {
   double best_d = registration_.place_radius_m;
   for (size_t i = 0; i < builders_.size(); ++i) {
     const Pose2D& p = builders_[i].def().pose;
-    const double d = std::hypot(odo.x_m - p.x_m, odo.y_m - p.y_m);
+    const double d = std::hypot(odo.x - p.x, odo.y - p.y);
     if (d <= best_d) {
       best_d = d;
       best = static_cast<int>(i);
@@ -48,7 +48,7 @@ FrameOutcome TemporalMapBuilder::Add(const RangeFrame& frame) {
   if (out.place < 0) return out;
   PlaceMapBuilder& b = builders_[static_cast<size_t>(out.place)];
   const Cloud robot = frame.PointsOnRobot();
-  Pose2D pose = b.def().pose.Inverse().Compose(*frame.odometry);
+  Pose2D pose = Between(b.def().pose, *frame.odometry);
   if (!b.has_reference()) {
     b.SetReference(VoxelDownsample(TransformCloud(robot, pose), registration_.reference_voxel_m));
     references_[static_cast<size_t>(out.place)] = std::make_unique<PointIndex>(b.reference_cloud());
@@ -60,7 +60,7 @@ FrameOutcome TemporalMapBuilder::Add(const RangeFrame& frame) {
   out.pose = pose;
   const Cloud placed = TransformCloud(robot, pose);
   const Eigen::Vector3f origin =
-      (pose.ToIsometry() * frame.sensor_on_robot.translation()).cast<float>();
+      (ToIsometry(pose) * frame.sensor_on_robot.translation()).cast<float>();
   b.Insert(frame.stamp, origin, placed, out.registered);
   return out;
 }

@@ -97,7 +97,7 @@ void ObservationAdapter::AddAction(const mrpt::obs::CAction& action) {
   const auto* mov = dynamic_cast<const mrpt::obs::CActionRobotMovement2D*>(&action);
   if (mov == nullptr) return;
   const mrpt::poses::CPose2D d = mov->rawOdometryIncrementReading;
-  odometry_ = odometry_.value_or(Pose2D{}).Compose(Pose2D{d.x(), d.y(), d.phi()});
+  odometry_ = Compose(odometry_.value_or(Pose2D{}), Pose2D{d.x(), d.y(), d.phi()});
 }
 
 uint64_t ReadRangeFrames(const std::string& path, const RawlogFrameOptions& options,

@@ -86,7 +86,7 @@ IcpResult AlignPlanar(const PointIndex& target, const Cloud& source, const Pose2
   double sq_sum = 0.0;
   for (int it = 0; it < o.max_iterations; ++it) {
     r.iterations = it + 1;
-    const Eigen::Isometry3f t = pose.ToIsometry().cast<float>();
+    const Eigen::Isometry3f t = ToIsometry(pose).cast<float>();
     const float d2max = static_cast<float>(dmax * dmax);
     // Sums for the planar Procrustes solution.
     Eigen::Vector2d ms = Eigen::Vector2d::Zero(), mt = Eigen::Vector2d::Zero();
@@ -118,19 +118,19 @@ IcpResult AlignPlanar(const PointIndex& target, const Cloud& source, const Pose2
     const double c = std::cos(dyaw), s = std::sin(dyaw);
     const Eigen::Vector2d dt = mt - Eigen::Vector2d(c * ms.x() - s * ms.y(), s * ms.x() + c * ms.y());
     // The increment acts in the target frame: pose ← delta ⊕ pose.
-    pose = Pose2D{dt.x(), dt.y(), dyaw}.Compose(pose);
+    pose = Compose(Pose2D{dt.x(), dt.y(), dyaw}, pose);
     const bool small = dt.norm() < 1e-4 && std::abs(dyaw) < 1e-5;
     if (small && dmax <= o.min_correspondence_m) break;
     dmax = std::max(o.min_correspondence_m, dmax * 0.8);
   }
   r.inlier_fraction = static_cast<double>(inliers) / static_cast<double>(src.size());
   r.rms_m = inliers ? std::sqrt(sq_sum / static_cast<double>(inliers)) : 0.0;
-  const Pose2D delta = initial.Inverse().Compose(pose);
+  const Pose2D delta = Between(initial, pose);
   if (r.inlier_fraction < o.min_inlier_fraction) {
     r.reason = "too few inliers";
-  } else if (std::hypot(delta.x_m, delta.y_m) > o.max_correction_m) {
+  } else if (std::hypot(delta.x, delta.y) > o.max_correction_m) {
     r.reason = "correction too large";
-  } else if (std::abs(delta.yaw_rad) > o.max_correction_deg * std::numbers::pi / 180) {
+  } else if (std::abs(delta.yaw) > o.max_correction_deg * std::numbers::pi / 180) {
     r.reason = "rotation too large";
   } else {
     r.converged = true;

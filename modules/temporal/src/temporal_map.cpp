@@ -21,9 +21,9 @@ constexpr FourCC kPlaceTag("PLAC");
 struct PlaceMapCodec {
   static void Write(ByteWriter& w, const PlaceMap& m) {
     w.String(m.def_.name);
-    w.F64(m.def_.pose.x_m);
-    w.F64(m.def_.pose.y_m);
-    w.F64(m.def_.pose.yaw_rad);
+    w.F64(m.def_.pose.x);
+    w.F64(m.def_.pose.y);
+    w.F64(m.def_.pose.yaw);
     w.VarU64(m.stats_.frames);
     w.VarU64(m.stats_.registered);
     w.VarU64(m.stats_.samples);
@@ -50,10 +50,10 @@ struct PlaceMapCodec {
     PlaceDef def;
     def.name = r.String(256);
     if (def.name.empty()) r.Fail("empty place name");
-    def.pose.x_m = r.F64();
-    def.pose.y_m = r.F64();
-    def.pose.yaw_rad = r.F64();
-    if (!std::isfinite(def.pose.x_m) || !std::isfinite(def.pose.y_m) || !std::isfinite(def.pose.yaw_rad)) {
+    def.pose.x = r.F64();
+    def.pose.y = r.F64();
+    def.pose.yaw = r.F64();
+    if (!std::isfinite(def.pose.x) || !std::isfinite(def.pose.y) || !std::isfinite(def.pose.yaw)) {
       r.Fail("non-finite place pose");
     }
     PlaceMap m(def, o.resolution_m);
@@ -171,9 +171,9 @@ std::vector<PlaceDef> LoadPlaces(const config::IniFile& ini) {
     const config::IniSection s = ini.Section(name);
     PlaceDef p;
     p.name = name;
-    p.pose.x_m = s.GetDouble("x_m", config::Range::Any());
-    p.pose.y_m = s.GetDouble("y_m", config::Range::Any());
-    p.pose.yaw_rad = s.GetAngleDeg("yaw_deg", config::Range::Closed(-360, 360));
+    p.pose.x = s.GetDouble("x_m", config::Range::Any());
+    p.pose.y = s.GetDouble("y_m", config::Range::Any());
+    p.pose.yaw = s.GetAngleDeg("yaw_deg", config::Range::Closed(-360, 360));
     places.push_back(p);
   }
   ini.ExpectAllConsumed();

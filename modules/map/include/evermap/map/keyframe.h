@@ -5,7 +5,7 @@
 #pragma once
 
 #include "evermap/core/time.h"
-#include "evermap/map/pose2d.h"
+#include "evermap/core/pose2d.h"
 #include "evermap/vision/spherical_view.h"
 
 namespace evermap::map {

@@ -11,7 +11,7 @@
 #include <map>
 #include <vector>
 
-#include "evermap/map/pose2d.h"
+#include "evermap/core/pose2d.h"
 
 namespace evermap::map {
 

@@ -16,10 +16,12 @@
 
 namespace evermap::sim {
 
-// (x, y, yaw) in metres and radians.
+// (x, y, yaw) in metres and radians: the robot state as a vector (the
+// simulator integrates and perturbs it with Eigen arithmetic).
 using Pose2 = Eigen::Vector3d;
 
-// a (+) b: b expressed in a's frame, composed onto a. Yaw wrapped to (-pi, pi].
+// evermap::Compose / Between (evermap/core/pose2d.h) on the vector form:
+// a (+) b, b expressed in a's frame, composed onto a; yaw in [-pi, pi).
 Pose2 Compose(const Pose2& a, const Pose2& b);
 // The increment d with Compose(from, d) == to.
 Pose2 Between(const Pose2& from, const Pose2& to);

@@ -1,5 +1,5 @@
-// The data the temporal map consumes, without MRPT types: planar poses,
-// point clouds and one range observation (an RGB-D frame or a 2D scan).
+// The data the temporal map consumes, without MRPT types: point clouds and
+// one range observation (an RGB-D frame or a 2D scan).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -7,27 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "evermap/core/pose2d.h"
 #include "evermap/core/time.h"
 
 namespace evermap::temporal {
 
 using Cloud = std::vector<Eigen::Vector3f>;
 
-// A pose on the floor: position in metres, heading in radians.
-struct Pose2D {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double yaw_rad = 0.0;
-
-  // The 3D rigid transform (rotation about +z, translation in the floor).
-  Eigen::Isometry3d ToIsometry() const;
-  // this ⊕ other and this⁻¹ ⊕ other (MRPT's pose composition).
-  Pose2D Compose(const Pose2D& other) const;
-  Pose2D Inverse() const;
-};
-
-// Wraps an angle to (-pi, pi].
-double WrapAngle(double rad);
+// The 3D rigid transform of a floor pose (evermap/core/pose2d.h): rotation
+// about +z, translation in the floor.
+Eigen::Isometry3d ToIsometry(const Pose2D& pose);
 
 // One range observation. `points_sensor` are in the sensor frame; the
 // sensor sits at `sensor_on_robot` in the robot frame.

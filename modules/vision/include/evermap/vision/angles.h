@@ -1,22 +1,12 @@
-// Small angle helpers shared by the vision module (radians throughout).
+// The vision module's angle helpers are core's (evermap/core/angles.h).
 #pragma once
 
-#include <cmath>
-#include <numbers>
+#include "evermap/core/angles.h"
 
 namespace evermap::vision {
 
-// `angle` wrapped into [-pi, pi).
-inline double WrapToPi(double angle) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double a = std::fmod(angle + std::numbers::pi, kTwoPi);
-  if (a < 0.0) a += kTwoPi;
-  // fmod can return exactly kTwoPi - ulp rounding up to kTwoPi after the add.
-  a -= std::numbers::pi;
-  return a >= std::numbers::pi ? a - kTwoPi : a;
-}
-
-inline constexpr double DegToRad(double deg) { return deg * std::numbers::pi / 180.0; }
-inline constexpr double RadToDeg(double rad) { return rad * 180.0 / std::numbers::pi; }
+using evermap::DegToRad;
+using evermap::RadToDeg;
+using evermap::WrapToPi;
 
 }  // namespace evermap::vision

@@ -1,0 +1,28 @@
+// Planar poses and angles, shared by every module that works on the floor
+// plane (the map's pose graph, the temporal map's places and registration,
+// the simulator's odometry). x, y in metres, yaw in radians counter-clockwise
+// about +z. Composition follows MRPT's CPose2D: Compose(a, b) is b expressed
+// in a's frame, moved into a's parent frame (a (+) b).
+#pragma once
+
+#include "evermap/core/angles.h"
+
+namespace evermap {
+
+struct Pose2D {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;  // radians; the operations below wrap it into [-pi, pi) (WrapToPi)
+  friend bool operator==(const Pose2D&, const Pose2D&) = default;
+};
+
+// a (+) b.
+Pose2D Compose(const Pose2D& a, const Pose2D& b);
+// (-)a: Compose(a, Inverse(a)) is the identity.
+Pose2D Inverse(const Pose2D& a);
+// b relative to a: Compose(Inverse(a), b), so Compose(a, Between(a, b)) == b.
+Pose2D Between(const Pose2D& a, const Pose2D& b);
+// Euclidean distance of the positions.
+double Distance(const Pose2D& a, const Pose2D& b);
+
+}  // namespace evermap
