@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "evermap/core/pose2d.h"
 #include "evermap/core/time.h"
 #include "evermap/map/keyframe.h"
-#include "evermap/core/pose2d.h"
 #include "evermap/vision/features.h"
 
 namespace evermap::map::testing {

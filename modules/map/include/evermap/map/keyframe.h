@@ -4,8 +4,8 @@
 // sensor observations.
 #pragma once
 
-#include "evermap/core/time.h"
 #include "evermap/core/pose2d.h"
+#include "evermap/core/time.h"
 #include "evermap/vision/spherical_view.h"
 
 namespace evermap::map {
