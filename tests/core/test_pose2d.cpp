@@ -3,9 +3,14 @@
 #include "evermap/core/pose2d.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
+
+#include "evermap/core/byte_io.h"
+#include "evermap/core/error.h"
 
 namespace evermap {
 namespace {
@@ -55,6 +60,25 @@ TEST(Pose2D, InverseAndBetween) {
   EXPECT_NEAR(rel.y, -std::sin(0.7) * dx + std::cos(0.7) * dy, 1e-12);
   EXPECT_NEAR(rel.yaw, -1.9, 1e-12);
   EXPECT_DOUBLE_EQ(Distance(a, b), std::hypot(dx, dy));
+}
+
+TEST(Pose2D, BinaryRoundTripAndNonFiniteIsAnError) {
+  const Pose2D p{1.5, -2.25, 0.7};
+  ByteWriter w;
+  WritePose2D(w, p);
+  w.F64(0.0);
+  w.F64(std::numeric_limits<double>::infinity());
+  w.F64(0.0);
+  const auto bytes = w.Take();
+  EXPECT_EQ(bytes.size(), 6 * sizeof(double));
+  ByteReader r(bytes, "poses");
+  EXPECT_EQ(ReadPose2D(r, "pose"), p);
+  try {
+    ReadPose2D(r, "place pose");
+    FAIL() << "an infinite y was accepted";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("place pose y is not finite"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

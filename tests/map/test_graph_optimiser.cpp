@@ -43,32 +43,29 @@ LoopProblem MakeLoop(uint64_t seed) {
   }
   p.graph.root = 0;
   p.graph.poses[0] = p.truth[0];
-  for (int i = 1; i < kNodes; ++i) {
+  // The true relative pose from -> to plus noise (x, y, yaw drawn in that
+  // order) as an edge with diagonal information 1 / variance.
+  const auto noisy_edge = [&](int from, int to, EdgeKind kind, std::normal_distribution<double>& xy_noise,
+                              std::normal_distribution<double>& yaw_noise, const Eigen::Vector3d& variance) {
     GraphEdge e;
-    e.from = static_cast<NodeId>(i - 1);
-    e.to = static_cast<NodeId>(i);
-    e.kind = EdgeKind::kOdometry;
+    e.from = static_cast<NodeId>(from);
+    e.to = static_cast<NodeId>(to);
+    e.kind = kind;
     Pose2D z = Between(p.truth[e.from], p.truth[e.to]);
-    z.x += xy(rng);
-    z.y += xy(rng);
-    z.yaw = std::remainder(z.yaw + yaw(rng), 2 * M_PI);
+    z.x += xy_noise(rng);
+    z.y += xy_noise(rng);
+    z.yaw = std::remainder(z.yaw + yaw_noise(rng), 2 * M_PI);
     e.measurement = z;
-    e.information = Eigen::Vector3d(1 / 0.0009, 1 / 0.0009, 1 / 0.0004).asDiagonal();
+    e.information = variance.cwiseInverse().asDiagonal();
     p.graph.edges.push_back(e);
-    p.graph.poses[e.to] = Compose(p.graph.poses[e.from], z);
+    return z;
+  };
+  for (int i = 1; i < kNodes; ++i) {
+    const Pose2D z = noisy_edge(i - 1, i, EdgeKind::kOdometry, xy, yaw, {0.0009, 0.0009, 0.0004});
+    p.graph.poses[static_cast<NodeId>(i)] = Compose(p.graph.poses[static_cast<NodeId>(i - 1)], z);
   }
   for (int i = 0; i + kPerLap < kNodes; ++i) {
-    GraphEdge e;
-    e.from = static_cast<NodeId>(i);
-    e.to = static_cast<NodeId>(i + kPerLap);
-    e.kind = EdgeKind::kVisual;
-    Pose2D z = Between(p.truth[e.from], p.truth[e.to]);
-    z.x += closure(rng);
-    z.y += closure(rng);
-    z.yaw = std::remainder(z.yaw + closure(rng), 2 * M_PI);
-    e.measurement = z;
-    e.information = Eigen::Vector3d(1 / 0.0009, 1 / 0.0009, 1 / 0.0009).asDiagonal();
-    p.graph.edges.push_back(e);
+    noisy_edge(i, i + kPerLap, EdgeKind::kVisual, closure, closure, {0.0009, 0.0009, 0.0009});
   }
   return p;
 }

@@ -18,10 +18,6 @@ namespace {
 // .graph files are text; anything much larger than a huge map is not one.
 constexpr uint64_t kMaxGraphFileBytes = uint64_t{1} << 30;
 
-bool Finite(const Pose2D& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
-}
-
 std::string EdgeName(size_t i, const GraphEdge& e) {
   return "edge " + std::to_string(i) + " (" + std::to_string(e.from) + " -> " +
          std::to_string(e.to) + ")";
@@ -70,7 +66,7 @@ bool CheckLines(const std::string& text, const std::string& source_name) {
 
 std::optional<std::string> CheckPoseGraph(const PoseGraph& graph) {
   for (const auto& [id, pose] : graph.poses) {
-    if (!Finite(pose)) return "node " + std::to_string(id) + " has a non-finite pose";
+    if (!IsFinite(pose)) return "node " + std::to_string(id) + " has a non-finite pose";
   }
   if (!graph.poses.empty() && !graph.poses.contains(graph.root)) {
     return "the root " + std::to_string(graph.root) + " is not a node";
@@ -80,7 +76,7 @@ std::optional<std::string> CheckPoseGraph(const PoseGraph& graph) {
     if (e.from == e.to || !graph.poses.contains(e.from) || !graph.poses.contains(e.to)) {
       return EdgeName(i, e) + " does not join two distinct nodes";
     }
-    if (!Finite(e.measurement)) return EdgeName(i, e) + " has a non-finite measurement";
+    if (!IsFinite(e.measurement)) return EdgeName(i, e) + " has a non-finite measurement";
     const Eigen::Matrix3d& info = e.information;
     if (!info.allFinite()) return EdgeName(i, e) + " has a non-finite information matrix";
     if (!info.isApprox(info.transpose(), 1e-9) &&

@@ -67,20 +67,6 @@ DayRecord DecodeDay(ByteReader& in) {
   return d;
 }
 
-void EncodePose(const Pose2D& p, ByteWriter& out) {
-  out.F64(p.x);
-  out.F64(p.y);
-  out.F64(p.yaw);
-}
-
-Pose2D DecodePose(ByteReader& in) {
-  Pose2D p;
-  p.x = ReadFinite(in, "pose x");
-  p.y = ReadFinite(in, "pose y");
-  p.yaw = ReadFinite(in, "pose yaw");
-  return p;
-}
-
 }  // namespace
 
 void EncodeNode(const MapNode& node, ByteWriter& out) {
@@ -236,7 +222,7 @@ ContainerWriter EncodeMapInfo(const HybridMap& map) {
     out.VarU64(map.graph.poses.size());
     for (const auto& [id, pose] : map.graph.poses) {
       out.VarU64(id);
-      EncodePose(pose, out);
+      WritePose2D(out, pose);
     }
     writer.Add("POSE", std::move(out));
   }
@@ -247,7 +233,7 @@ ContainerWriter EncodeMapInfo(const HybridMap& map) {
       out.VarU64(e.from);
       out.VarU64(e.to);
       out.U8(static_cast<uint8_t>(e.kind));
-      EncodePose(e.measurement, out);
+      WritePose2D(out, e.measurement);
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) out.F64(e.information(r, c));
       }
@@ -291,7 +277,7 @@ void DecodeMapInfo(const Container& container, HybridMap& map) {
     for (uint64_t i = 0; i < n; ++i) {
       const size_t at = in.offset();
       const NodeId id = ReadNodeId(in, "node id");
-      const Pose2D pose = DecodePose(in);
+      const Pose2D pose = ReadPose2D(in, "pose");
       if (!map.graph.poses.emplace(id, pose).second) {
         in.FailAt(at, "pose of node " + std::to_string(id) + " repeated");
       }
@@ -312,7 +298,7 @@ void DecodeMapInfo(const Container& container, HybridMap& map) {
         in.FailAt(kind_at, "unknown edge kind " + std::to_string(kind));
       }
       e.kind = static_cast<EdgeKind>(kind);
-      e.measurement = DecodePose(in);
+      e.measurement = ReadPose2D(in, "pose");
       for (int r = 0; r < 3; ++r) {
         for (int c = 0; c < 3; ++c) e.information(r, c) = ReadFinite(in, "information entry");
       }

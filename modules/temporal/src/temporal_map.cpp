@@ -21,9 +21,7 @@ constexpr FourCC kPlaceTag("PLAC");
 struct PlaceMapCodec {
   static void Write(ByteWriter& w, const PlaceMap& m) {
     w.String(m.def_.name);
-    w.F64(m.def_.pose.x);
-    w.F64(m.def_.pose.y);
-    w.F64(m.def_.pose.yaw);
+    WritePose2D(w, m.def_.pose);
     w.VarU64(m.stats_.frames);
     w.VarU64(m.stats_.registered);
     w.VarU64(m.stats_.samples);
@@ -50,12 +48,7 @@ struct PlaceMapCodec {
     PlaceDef def;
     def.name = r.String(256);
     if (def.name.empty()) r.Fail("empty place name");
-    def.pose.x = r.F64();
-    def.pose.y = r.F64();
-    def.pose.yaw = r.F64();
-    if (!std::isfinite(def.pose.x) || !std::isfinite(def.pose.y) || !std::isfinite(def.pose.yaw)) {
-      r.Fail("non-finite place pose");
-    }
+    def.pose = ReadPose2D(r, "place pose");
     PlaceMap m(def, o.resolution_m);
     m.max_order_ = o.max_order;
     m.stats_.frames = r.VarU64();

@@ -5,9 +5,14 @@
 // in a's frame, moved into a's parent frame (a (+) b).
 #pragma once
 
+#include <string_view>
+
 #include "evermap/core/angles.h"
 
 namespace evermap {
+
+class ByteReader;
+class ByteWriter;
 
 struct Pose2D {
   double x = 0.0;
@@ -24,5 +29,13 @@ Pose2D Inverse(const Pose2D& a);
 Pose2D Between(const Pose2D& a, const Pose2D& b);
 // Euclidean distance of the positions.
 double Distance(const Pose2D& a, const Pose2D& b);
+// Whether x, y and yaw are all finite.
+bool IsFinite(const Pose2D& p);
+
+// Binary form (byte_io.h): x, y, yaw as three F64.
+void WritePose2D(ByteWriter& out, const Pose2D& p);
+// Reads WritePose2D's form. A non-finite value fails `in` at its offset with
+// "<what> x|y|yaw is not finite".
+Pose2D ReadPose2D(ByteReader& in, std::string_view what);
 
 }  // namespace evermap
