@@ -6,6 +6,7 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     map_command.cpp
     map_input.cpp
     map_inspect_command.cpp
+    orders_arg.cpp
     rawlog_command.cpp
     rawlog_report.cpp
     spectral_command.cpp
@@ -13,7 +14,7 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     sim_command.cpp
     sim_common.cpp
     sim_record_command.cpp
-    temporal_command.cpp temporal_eval.cpp
+    temporal_command.cpp
     spectral_eval.cpp
     vision_command.cpp
   DEPS
@@ -25,6 +26,7 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     evermap::export
     evermap::sim
     evermap::temporal
+    evermap::eval
     mrpt::obs
     opencv_core opencv_imgproc opencv_imgcodecs
     CLI11::CLI11

@@ -11,6 +11,7 @@
 #include "evermap/core/atomic_file.h"
 #include "evermap/core/error.h"
 #include "evermap/core/progress.h"
+#include "evermap/core/text.h"
 #include "evermap/core/time.h"
 #include "evermap/map/localiser.h"
 #include "evermap/map/map_bundle.h"
@@ -30,19 +31,13 @@ struct LocaliseArgs {
   bool json = false;
 };
 
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
-
 void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   const MapConfig config = LoadMapConfig(a.ini);
   const map::HybridMap hybrid = map::LoadBundle(a.map);
   const vision::EquirectCamera camera = MapCamera(hybrid, a.map);
   map::ViewMode mode = config.pipeline.localise.mode;
   if (!a.mode.empty()) mode = *map::ParseViewMode(a.mode);
-  const KeyframeRead read = ReadKeyframes(a.rawlog, a.label, camera, config.features, false, ctx);
+  const map::KeyframeRead read = ReadKeyframes(a.rawlog, a.label, camera, config.features, false, ctx);
   const map::Localiser localiser(hybrid, mode, config.pipeline.localise, config.pipeline.matching,
                                  config.pipeline.pose);
 
@@ -65,7 +60,7 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
     csv += row["time"].get<std::string>() + "," + (r.best ? std::to_string(*r.best) : "") + "," +
            std::to_string(r.similarity) + "," + (r.runner_up ? std::to_string(*r.runner_up) : "") +
            "," + std::to_string(r.runner_up_similarity) + "," +
-           (r.yaw_rad ? Fixed(vision::RadToDeg(*r.yaw_rad), 2) : "") + "\n";
+           (r.yaw_rad ? FormatFixed(vision::RadToDeg(*r.yaw_rad), 2) : "") + "\n";
     rows.push_back(row);
   }
   progress.Finish();
@@ -86,13 +81,13 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   for (const auto& row : rows) {
     std::cout << row["time"].get<std::string>() << "  "
               << (row["best_node"].is_null() ? std::string("   -")
-                                             : Fixed(row["best_node"].get<int>(), 0))
+                                             : FormatFixed(row["best_node"].get<int>(), 0))
               << "  " << row["similarity"].get<int>() << "  "
               << (row["runner_up"].is_null() ? std::string("-")
-                                             : Fixed(row["runner_up"].get<int>(), 0))
+                                             : FormatFixed(row["runner_up"].get<int>(), 0))
               << "  " << row["runner_up_similarity"].get<int>() << "  "
               << (row["yaw_deg"].is_null() ? std::string("-")
-                                           : Fixed(row["yaw_deg"].get<double>(), 1))
+                                           : FormatFixed(row["yaw_deg"].get<double>(), 1))
               << "\n";
   }
   std::cout << localised << " / " << read.keyframes.size() << " panoramas localised ("

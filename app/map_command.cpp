@@ -9,6 +9,7 @@
 
 #include "app_context.h"
 #include "evermap/core/error.h"
+#include "evermap/core/text.h"
 #include "evermap/core/time.h"
 #include "evermap/map/daily_update.h"
 #include "evermap/map/map_bundle.h"
@@ -19,12 +20,6 @@
 
 namespace evermap::app {
 namespace {
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
 
 // ---- build -------------------------------------------------------------------
 struct BuildArgs {
@@ -37,7 +32,7 @@ struct BuildArgs {
 
 void RunBuild(const BuildArgs& a, AppContext& ctx) {
   const MapConfig config = LoadMapConfig(a.ini);
-  const KeyframeRead read =
+  const map::KeyframeRead read =
       ReadKeyframes(a.rawlog, a.label, config.camera, config.features, true, ctx);
   if (read.keyframes.empty()) {
     throw DataError(a.rawlog + ": no panoramas labelled \"" + a.label + "\" with odometry (" +
@@ -75,14 +70,14 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
     return;
   }
   std::cout << "built " << a.output << ": " << taught.map.nodes.size() << " nodes from "
-            << read.keyframes.size() << " panoramas, " << Fixed(r.travelled_m, 2)
+            << read.keyframes.size() << " panoramas, " << FormatFixed(r.travelled_m, 2)
             << " m travelled\n";
   std::cout << "edges: " << r.odometry_edges << " odometry, " << r.visual_edges << " visual; "
             << (r.optimised ? "optimised: " : "not optimised ") << r.optimiser_summary << "\n";
   for (const auto& n : nodes) {
     std::cout << "  node " << n["id"].get<int>() << "  " << n["time"].get<std::string>() << "  ("
-              << Fixed(n["x"].get<double>(), 2) << ", " << Fixed(n["y"].get<double>(), 2) << ", "
-              << Fixed(n["yaw_deg"].get<double>(), 1) << " deg)  " << n["features"].get<size_t>()
+              << FormatFixed(n["x"].get<double>(), 2) << ", " << FormatFixed(n["y"].get<double>(), 2) << ", "
+              << FormatFixed(n["yaw_deg"].get<double>(), 1) << " deg)  " << n["features"].get<size_t>()
               << " features\n";
   }
 }
@@ -111,7 +106,7 @@ void RunUpdate(const UpdateArgs& a, AppContext& ctx) {
   if (!(config.pipeline.memory == hybrid.memory_options)) {
     ctx.logger.Warn("[memory] differs from the map's memory options; the map's are used");
   }
-  const KeyframeRead read = ReadKeyframes(a.rawlog, a.label, camera, config.features, false, ctx);
+  const map::KeyframeRead read = ReadKeyframes(a.rawlog, a.label, camera, config.features, false, ctx);
   const map::UpdateResult result = map::ApplyDailyUpdate(hybrid, read.keyframes, config.pipeline);
   bool changed = false;
   for (const auto& d : result.days) changed = changed || !d.skipped;

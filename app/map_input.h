@@ -1,16 +1,12 @@
-// The edge between rawlogs and the map pipelines: configuration of the map
-// commands (one INI file: the map sections plus the vision sections) and
-// keyframes from a rawlog (PANO CObservationImage + the latest
-// CObservationOdometry). The pipelines never see observations.
+// The edge between rawlogs and the map commands: their configuration (one INI
+// file: the map sections plus the vision sections) and their keyframes.
 #pragma once
 
-#include <cstdint>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "app_context.h"
-#include "evermap/map/keyframe.h"
+#include "evermap/map/keyframe_reader.h"
 #include "evermap/map/map_options.h"
 #include "evermap/vision/equirect_camera.h"
 #include "evermap/vision/features.h"
@@ -32,21 +28,12 @@ struct MapConfig {
 // keys are a ConfigError naming them).
 MapConfig LoadMapConfig(const std::string& ini_path);
 
-struct KeyframeRead {
-  std::vector<map::Keyframe> keyframes;
-  uint64_t observations = 0;
-  uint64_t panoramas = 0;
-  uint64_t without_odometry = 0;  // panoramas before the first odometry
-};
-
-// Reads the panoramas labelled `label` of `rawlog` with their latest
-// odometry. `camera`: the model to use; nullopt = from the first image (square pixels when H <= W /
-// 2, else the full sphere). `need_odometry`: panoramas before the first odometry are skipped (else
-// they get the zero pose). DataError / IoError name the file.
-KeyframeRead ReadKeyframes(const std::string& rawlog, const std::string& label,
-                           std::optional<vision::EquirectCamera> camera,
-                           const vision::FeatureOptions& features, bool need_odometry,
-                           AppContext& ctx);
+// Keyframes of the panoramas labelled `label` of `rawlog` (map/keyframe_reader.h),
+// with a progress line and a warning for panoramas skipped before the first
+// odometry. DataError / IoError name the file.
+map::KeyframeRead ReadKeyframes(const std::string& rawlog, const std::string& label,
+                                std::optional<vision::EquirectCamera> camera,
+                                const vision::FeatureOptions& features, bool need_odometry, AppContext& ctx);
 
 // The camera of a map's views; DataError if the map has no nodes.
 vision::EquirectCamera MapCamera(const map::HybridMap& map, const std::string& map_path);

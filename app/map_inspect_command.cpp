@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "evermap/core/error.h"
+#include "evermap/core/text.h"
 #include "evermap/core/time.h"
 #include "evermap/export/map_export.h"
 #include "evermap/map/map_bundle.h"
@@ -18,16 +19,10 @@
 namespace evermap::app {
 namespace {
 
-std::string Fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 std::string HumanBytes(uint64_t n) {
   if (n < 1024) return std::to_string(n) + " B";
-  if (n < 1024 * 1024) return Fixed(static_cast<double>(n) / 1024.0, 1) + " KiB";
-  return Fixed(static_cast<double>(n) / (1024.0 * 1024.0), 1) + " MiB";
+  if (n < 1024 * 1024) return FormatFixed(static_cast<double>(n) / 1024.0, 1) + " KiB";
+  return FormatFixed(static_cast<double>(n) / (1024.0 * 1024.0), 1) + " MiB";
 }
 
 // ---- info ------------------------------------------------------------------
@@ -44,47 +39,14 @@ void RunInfo(const InfoArgs& a, AppContext& ctx) {
   const map::HybridMap m = map::LoadBundle(a.map);  // verifies everything
   const map::BundleManifest manifest = map::ReadBundleManifest(a.map);
 
-  size_t visual = 0;
-  for (const auto& e : m.graph.edges) visual += e.kind == map::EdgeKind::kVisual;
-  nlohmann::json files = nlohmann::json::object();
-  uint64_t total = 0;
-  for (const auto& f : manifest.files) {
-    files[f.name] = {{"size", f.size}, {"sha256", f.sha256}};
-    total += f.size;
-  }
-  nlohmann::json nodes = nlohmann::json::array();
-  for (const auto& [id, node] : m.nodes) {
-    const evermap::Pose2D& p = m.graph.poses.at(id);
-    nodes.push_back({{"id", id},
-                     {"x", p.x},
-                     {"y", p.y},
-                     {"yaw_deg", p.yaw * 180.0 / M_PI},
-                     {"static_features", node.static_view.size()},
-                     {"ltm", node.adaptive.memory().Count(memory::Store::kLongTerm)},
-                     {"stm", node.adaptive.memory().Count(memory::Store::kShortTerm)},
-                     {"days", node.days.size()}});
-  }
-  const nlohmann::json j = {
-      {"map", location},
-      {"format_version", manifest.format_version},
-      {"saved_utc", manifest.saved_utc},
-      {"created_by", manifest.creator.software + " " + manifest.creator.version},
-      {"teach_source", m.teach_source},
-      {"created_utc", FormatIsoUtc(m.created)},
-      {"memory", {{"stm_stages", m.memory_options.stm_stages}, {"ltm_stages", m.memory_options.ltm_stages}}},
-      {"nodes", m.nodes.size()},
-      {"edges", {{"total", m.graph.edges.size()}, {"odometry", m.graph.edges.size() - visual}, {"visual", visual}}},
-      {"root", m.graph.root},
-      {"applied_days", m.applied_days},
-      {"ltm_features", manifest.ltm_features},
-      {"stm_features", manifest.stm_features},
-      {"files", files},
-      {"total_bytes", total},
-      {"node_table", nodes}};
   if (a.json) {
-    std::cout << j.dump(2) << "\n";
+    std::cout << exporting::MapInfoJson(m, manifest, location);
     return;
   }
+  size_t visual = 0;
+  for (const auto& e : m.graph.edges) visual += e.kind == map::EdgeKind::kVisual;
+  uint64_t total = 0;
+  for (const auto& f : manifest.files) total += f.size;
   std::ostringstream out;
   out << "map " << location << " (bundle format " << manifest.format_version << ", saved " << manifest.saved_utc
       << " by " << manifest.creator.software << " " << manifest.creator.version << ")\n";
@@ -109,11 +71,12 @@ void RunInfo(const InfoArgs& a, AppContext& ctx) {
   if (!m.nodes.empty()) {
     out << "\n    node        x        y  yaw_deg  static     LTM     STM  days\n";
     char line[160];
-    for (const auto& n : nodes) {
-      std::snprintf(line, sizeof line, "  %6u %8.2f %8.2f %8.1f %7zu %7zu %7zu %5zu\n", n["id"].get<unsigned>(),
-                    n["x"].get<double>(), n["y"].get<double>(), n["yaw_deg"].get<double>(),
-                    n["static_features"].get<size_t>(), n["ltm"].get<size_t>(), n["stm"].get<size_t>(),
-                    n["days"].get<size_t>());
+    for (const auto& [id, node] : m.nodes) {
+      const evermap::Pose2D& p = m.graph.poses.at(id);
+      std::snprintf(line, sizeof line, "  %6u %8.2f %8.2f %8.1f %7zu %7zu %7zu %5zu\n", static_cast<unsigned>(id), p.x,
+                    p.y, p.yaw * 180.0 / M_PI, node.static_view.size(),
+                    node.adaptive.memory().Count(memory::Store::kLongTerm),
+                    node.adaptive.memory().Count(memory::Store::kShortTerm), node.days.size());
       out << line;
     }
   }
@@ -140,10 +103,12 @@ void RunExport(const ExportArgs& a, AppContext& ctx) {
     exporting::SceneExportOptions o;
     o.sphere_radius_m = a.sphere_radius_m;
     o.include_stm = !a.no_stm;
+    if (auto e = o.Validate()) throw UsageError("--sphere-radius-m: " + *e);
     exporting::WriteMapScene(m, a.output, o);
   } else {
     exporting::TopViewOptions o;
     o.pixels_per_m = a.pixels_per_m;
+    if (auto e = o.Validate()) throw UsageError("--pixels-per-m: " + *e);
     exporting::WriteTopViewPng(m, a.output, o);
   }
   if (!ctx.quiet) {

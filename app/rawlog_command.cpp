@@ -8,6 +8,7 @@
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
 #include "evermap/core/options.h"
+#include "evermap/core/options_file.h"
 #include "evermap/core/progress.h"
 #include "evermap/io/rawlog_scan.h"
 #include "evermap/io/rawlog_summary.h"
@@ -24,13 +25,8 @@ struct InfoArgs {
 };
 
 io::RawlogScanOptions LoadScanOptions(const std::string& ini_path) {
-  if (ini_path.empty()) return {};
-  const config::IniFile ini = config::IniFile::Load(ini_path);
   io::RawlogScanOptions options;
-  if (auto section = ini.OptionalSection("rawlog_reader")) {
-    options = config::LoadOptions<io::RawlogScanOptions>(*section);
-  }
-  ini.ExpectAllConsumed();
+  config::OptionsFile(ini_path).Read("rawlog_reader", options).Finish();
   return options;
 }
 

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "evermap/core/text.h"
+
 namespace evermap::app {
 namespace {
 
@@ -13,12 +15,6 @@ const char* StatusName(io::ScanStatus s) {
     case io::ScanStatus::kCorrupt: return "corrupt";
   }
   return "unknown";
-}
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
 }
 
 std::string Sizes(const io::SensorStats& s) {
@@ -112,7 +108,7 @@ std::string RawlogReportText(const std::string& path, const io::ScanOutcome& out
   const auto [first, last] = summary.time_span();
   if (first != 0) {
     out << "time:     " << FormatIsoUtc(first) << " .. " << FormatIsoUtc(last) << " ("
-        << Fixed(TicksToSeconds(last - first), 3) << " s)\n";
+        << FormatFixed(TicksToSeconds(last - first), 3) << " s)\n";
   }
   Counts(out, "entries by class", summary.entry_classes());
   Counts(out, "observations by class", summary.observation_classes());
@@ -127,8 +123,8 @@ std::string RawlogReportText(const std::string& path, const io::ScanOutcome& out
     for (const io::SensorStats& s : sensors) {
       std::snprintf(line, sizeof(line), "  %-16s %-30s %8llu %11s %9s  %s\n",
                     s.label.empty() ? "(none)" : s.label.c_str(), s.class_name.c_str(),
-                    static_cast<unsigned long long>(s.count), Fixed(s.span_s(), 3).c_str(),
-                    Fixed(s.rate_hz(), 3).c_str(), Sizes(s).c_str());
+                    static_cast<unsigned long long>(s.count), FormatFixed(s.span_s(), 3).c_str(),
+                    FormatFixed(s.rate_hz(), 3).c_str(), Sizes(s).c_str());
       out << line;
     }
   }

@@ -3,14 +3,14 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core.hpp>
 
 #include "app_context.h"
-#include "evermap/core/atomic_file.h"
 #include "evermap/core/error.h"
+#include "evermap/export/image_file.h"
+#include "evermap/export/world_export.h"
 #include "evermap/sim/environment.h"
 #include "evermap/sim/renderer.h"
-#include "evermap/sim/world_export.h"
 #include "sim_common.h"
 
 namespace evermap::app {
@@ -19,11 +19,7 @@ void AddSimRecordCommand(CLI::App& sim, AppContext& ctx);
 
 namespace {
 
-void WritePng(const std::string& path, const cv::Mat& image) {
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw IoError(path + ": could not encode the PNG image");
-  WriteFileAtomically(path, std::span<const uint8_t>(bytes.data(), bytes.size()));
-}
+using exporting::WritePng;
 
 // ---- render ----------------------------------------------------------------
 struct RenderArgs {
@@ -75,10 +71,8 @@ void RunWorld(const WorldArgs& a) {
   const sim::World world = LoadWorldArg(a.world);
   const Ticks t = ParseIsoUtc(a.at);
   const sim::Scene scene = world.SceneAt(t);
-  if (!a.scene_output.empty()) {
-    WriteFileAtomically(a.scene_output, sim::EncodeScene3D(world, scene));
-  }
-  if (!a.plan_output.empty()) WritePng(a.plan_output, sim::DrawFloorPlan(world, scene));
+  if (!a.scene_output.empty()) exporting::WriteWorldScene(world, scene, a.scene_output);
+  if (!a.plan_output.empty()) exporting::WriteFloorPlanPng(world, scene, a.plan_output);
 
   nlohmann::json places = nlohmann::json::array();
   for (const auto& p : world.places()) places.push_back({{"name", p.name}, {"x", p.xy.x()}, {"y", p.xy.y()}});

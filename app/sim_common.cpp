@@ -6,6 +6,7 @@
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
 #include "evermap/core/options.h"
+#include "evermap/core/options_file.h"
 
 namespace evermap::app {
 
@@ -22,11 +23,9 @@ sim::World LoadWorldArg(const std::string& world) {
 
 SimConfig LoadSimConfig(const std::string& ini_path) {
   SimConfig c;
-  if (ini_path.empty()) return c;
-  const config::IniFile ini = config::IniFile::Load(ini_path);
-  c.rig = sim::RigOptions::FromIni(ini);
-  if (auto s = ini.OptionalSection("sim_record")) c.record = config::LoadOptions<sim::RecordOptions>(*s);
-  ini.ExpectAllConsumed();
+  config::OptionsFile file(ini_path);
+  if (file.ini()) c.rig = sim::RigOptions::FromIni(*file.ini());
+  file.Read("sim_record", c.record).Finish();
   return c;
 }
 

@@ -11,6 +11,8 @@
 #include "app_context.h"
 #include "evermap/core/atomic_file.h"
 #include "evermap/core/error.h"
+#include "evermap/core/text.h"
+#include "evermap/spectral/model_scoring.h"
 #include "spectral_common.h"
 
 namespace evermap::app {
@@ -36,12 +38,6 @@ spectral::Timeline ReadTimelineArgs(const TimelineArgs& a) {
   return spectral::ReadTimeline(a.input, {a.sample_period_s, a.t0_s});
 }
 
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
-
 // ---- fit -------------------------------------------------------------------
 struct FitArgs {
   TimelineArgs timeline;
@@ -64,15 +60,15 @@ void RunFit(const FitArgs& a, AppContext& ctx) {
                       {"kind", spectral::KindName(model)},
                       {"samples", timeline.size()},
                       {"order", a.order},
-                      {"outliers", OutlierCount(model, timeline)},
-                      {"bytes", ModelBytes(model)},
+                      {"outliers", spectral::OutlierCount(model, timeline)},
+                      {"bytes", spectral::EncodeModel(model).size()},
                       {"fit_ms", fit_ms}};
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "wrote " << a.output << ": " << j["kind"].get<std::string>() << " model of order "
               << a.order << " from " << timeline.size() << " samples, " << j["outliers"]
-              << " outliers, " << j["bytes"] << " bytes, fitted in " << Fixed(fit_ms, 2)
+              << " outliers, " << j["bytes"] << " bytes, fitted in " << FormatFixed(fit_ms, 2)
               << " ms\n";
   }
   ctx.logger.Info("model saved to " + a.output);
@@ -127,7 +123,7 @@ void RunPredict(const PredictArgs& a) {
   std::string out;
   char line[96];
   for (double t : QueryTimes(a)) {
-    std::snprintf(line, sizeof(line), "%.17g %.6f\n", t, Estimate(model, t));
+    std::snprintf(line, sizeof(line), "%.17g %.6f\n", t, spectral::Estimate(model, t));
     out += line;
   }
   if (a.output.empty()) {
@@ -142,7 +138,7 @@ nlohmann::json ModelJson(const std::string& path, const spectral::Model& model) 
   nlohmann::json j;
   j["model"] = path;
   j["kind"] = spectral::KindName(model);
-  j["bytes"] = ModelBytes(model);
+  j["bytes"] = spectral::EncodeModel(model).size();
   std::span<const spectral::Component> components;
   if (const auto* u = std::get_if<spectral::UniformModel>(&model)) {
     j["t0_s"] = u->t0_s();
@@ -181,7 +177,7 @@ void RunInfo(const std::string& path, bool json) {
   std::cout << "model:      " << path << " (" << j["kind"].get<std::string>() << ", "
             << j["bytes"] << " bytes)\n";
   std::cout << "samples:    " << j["samples"] << "\n";
-  std::cout << "gain:       " << Fixed(j["gain"].get<double>(), 6) << "\n";
+  std::cout << "gain:       " << FormatFixed(j["gain"].get<double>(), 6) << "\n";
   if (j.contains("outliers")) std::cout << "outliers:   " << j["outliers"] << "\n";
   std::cout << "components: " << j["order"] << "\n";
   char line[128];

@@ -1,7 +1,5 @@
 // `evermap spectral eval`: fit every requested order on a training timeline
 // and measure each on held-out timelines (thresholded error, MSE).
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,10 +8,15 @@
 
 #include "app_context.h"
 #include "evermap/core/error.h"
+#include "evermap/eval/order_evaluation.h"
+#include "orders_arg.h"
 #include "spectral_common.h"
 
 namespace evermap::app {
 namespace {
+
+// Far beyond any useful model; bounds the work a typo can ask for.
+constexpr int kMaxOrder = 4096;
 
 struct EvalArgs {
   std::string train;
@@ -41,45 +44,31 @@ std::vector<spectral::Timeline> ReadAll(const EvalArgs& a) {
 }
 
 void RunEval(const EvalArgs& a, AppContext& ctx) {
-  const std::vector<int> orders = ParseOrders(a.orders);
+  const std::vector<int> orders = ParseOrders("--orders", a.orders, kMaxOrder);
   const SpectralOptions options = LoadSpectralOptions(a.ini);
   const std::vector<spectral::Timeline> timelines = ReadAll(a);
   const spectral::Timeline& train = timelines[0];
-  std::vector<std::vector<spectral::TimedSample>> known;
-  for (const auto& tl : timelines) known.push_back(KnownSamples(tl));
+  const eval::OrderEvaluation result = eval::EvaluateOrders(
+      train, std::span(timelines).subspan(1), orders,
+      [&](int order) { return FitModel(a.kind, train, options, order); },
+      [&](int order) { ctx.logger.Info("order " + std::to_string(order) + " done"); });
 
   nlohmann::json rows = nlohmann::json::array();
-  for (int order : orders) {
-    const auto start = std::chrono::steady_clock::now();
-    const spectral::Model model = FitModel(a.kind, train, options, order);
-    const double fit_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    const spectral::SampleErrors on_train = Score(model, known[0]);
-    nlohmann::json row = {{"order", order},
-                          {"fit_ms", fit_ms},
-                          {"bytes", ModelBytes(model)},
-                          {"outliers", OutlierCount(model, train)},
-                          {"train_error", on_train.error},
-                          {"train_mse", on_train.mse},
+  for (const eval::OrderScore& r : result.rows) {
+    nlohmann::json row = {{"order", r.order},
+                          {"fit_ms", r.fit_ms},
+                          {"bytes", r.bytes},
+                          {"outliers", r.outliers},
+                          {"train_error", r.train.error},
+                          {"train_mse", r.train.mse},
                           {"tests", nlohmann::json::array()}};
-    for (size_t k = 1; k < timelines.size(); ++k) {
-      const spectral::SampleErrors s = Score(model, known[k]);
-      row["tests"].push_back({{"file", a.tests[k - 1]}, {"error", s.error}, {"mse", s.mse}});
+    for (size_t k = 0; k < r.tests.size(); ++k) {
+      row["tests"].push_back({{"file", a.tests[k]}, {"error", r.tests[k].error}, {"mse", r.tests[k].mse}});
     }
     rows.push_back(row);
-    ctx.logger.Info("order " + std::to_string(order) + " done");
   }
-  // The order with the smallest error on the first held-out file (ties: the
-  // smaller order).
-  int best = orders.front();
-  double best_error = INFINITY;
-  for (const auto& r : rows) {
-    const double e = r["tests"][0]["error"];
-    if (e < best_error) {
-      best_error = e;
-      best = r["order"];
-    }
-  }
+  const int best = result.best_order;
+  const double best_error = result.best_error;
   if (a.json) {
     const nlohmann::json j = {{"train", a.train},     {"kind", a.kind},
                               {"samples", train.size()}, {"orders", rows},

@@ -11,13 +11,17 @@
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
 #include "evermap/core/options.h"
+#include "evermap/core/options_file.h"
 #include "evermap/core/progress.h"
 #include "evermap/core/text.h"
-#include "evermap/temporal/exports.h"
+#include "evermap/eval/temporal_localisation.h"
+#include "evermap/export/temporal_export.h"
+#include "evermap/io/rawlog_source.h"
 #include "evermap/temporal/localisation.h"
 #include "evermap/temporal/map_builder.h"
-#include "evermap/temporal/rawlog_frames.h"
-#include "temporal_eval.h"
+#include "evermap/temporal/place_measures.h"
+#include "evermap/temporal/range_frames.h"
+#include "orders_arg.h"
 
 namespace evermap::app {
 namespace {
@@ -32,50 +36,12 @@ struct TemporalConfig {
 
 TemporalConfig LoadTemporalConfig(const std::string& path) {
   TemporalConfig c;
-  if (path.empty()) return c;
-  const config::IniFile ini = config::IniFile::Load(path);
-  if (auto s = ini.OptionalSection("temporal_octree")) c.octree = config::LoadOptions<OctreeOptions>(*s);
-  if (auto s = ini.OptionalSection("temporal_registration")) {
-    c.registration = config::LoadOptions<RegistrationOptions>(*s);
-  }
-  if (auto s = ini.OptionalSection("temporal_localisation")) {
-    c.localisation = config::LoadOptions<LocalisationOptions>(*s);
-  }
-  ini.ExpectAllConsumed();
+  config::OptionsFile(path)
+      .Read("temporal_octree", c.octree)
+      .Read("temporal_registration", c.registration)
+      .Read("temporal_localisation", c.localisation)
+      .Finish();
   return c;
-}
-
-std::string Fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, v);
-  return buf;
-}
-
-// "0..4", "2", "0,2,4".
-std::vector<int> ParseOrders(const std::string& text, int max_order) {
-  std::vector<int> out;
-  auto number = [&](const std::string& s) {
-    int64_t v = 0;
-    if (config::ParseInt(s, v) || v < 0 || v > max_order) {
-      throw UsageError("--order " + config::QuoteValue(text) + ": orders must be integers in 0.." +
-                       std::to_string(max_order) + " (the map's max_order)");
-    }
-    return static_cast<int>(v);
-  };
-  if (const size_t dots = text.find(".."); dots != std::string::npos) {
-    const int a = number(text.substr(0, dots)), b = number(text.substr(dots + 2));
-    if (a > b) throw UsageError("--order " + config::QuoteValue(text) + ": empty range");
-    for (int k = a; k <= b; ++k) out.push_back(k);
-    return out;
-  }
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    out.push_back(number(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
 }
 
 void PrintMemory(const PlaceMap& p) {
@@ -83,11 +49,11 @@ void PrintMemory(const PlaceMap& p) {
   std::cout << "  " << p.name() << ": " << m.cells << " cells (" << m.dynamic_cells << " dynamic), "
             << p.stats().frames << " frames (" << p.stats().registered << " ICP-registered), "
             << p.stats().samples << " cell samples\n"
-            << "    memory: octree " << Fmt("%.1f", m.node_bytes_per_cell) << " B/cell, spectral "
-            << Fmt("%.2f", m.spectral_bytes_per_cell) << " B/cell + " << m.fixed_bytes
-            << " B candidate table (static cell " << Fmt("%.0f", m.static_cell_bytes)
+            << "    memory: octree " << FormatFixed(m.node_bytes_per_cell, 1) << " B/cell, spectral "
+            << FormatFixed(m.spectral_bytes_per_cell, 2) << " B/cell + " << m.fixed_bytes
+            << " B candidate table (static cell " << FormatFixed(m.static_cell_bytes, 0)
             << " B beyond the node); raw occupancy bits " << m.raw_bits / 8 << " B, compression "
-            << Fmt("%.1f", m.compression_ratio) << ":1\n";
+            << FormatFixed(m.compression_ratio, 1) << ":1\n";
 }
 
 // ---- build -----------------------------------------------------------------
@@ -101,9 +67,10 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
   TemporalMapBuilder builder(LoadPlaces(places_ini), cfg.octree, cfg.registration);
   ProgressLine progress("temporal build", 0, ctx.ShowProgress(), "frames");
   uint64_t frames = 0, used = 0, registered = 0;
-  RawlogFrameOptions ro;
+  RangeFrameOptions ro;
   ro.range_image_decimation = cfg.octree.range_image_decimation;
-  ReadRangeFrames(a.rawlog, ro, [&](const RangeFrame& f) {
+  io::RawlogSource source(a.rawlog);
+  ReadRangeFrames(source, ro, [&](const RangeFrame& f) {
     if (!a.sensor.empty() && f.sensor_label != a.sensor) return;
     const FrameOutcome out = builder.Add(f);
     ++frames;
@@ -151,19 +118,19 @@ void RunPredict(const PredictArgs& a) {
   std::cout << a.place << " at " << FormatIsoUtc(t) << " (order " << order << "): " << counts.occupied
             << " occupied, " << counts.free << " free of " << p.size() << " cells\n";
   if (!a.output.empty()) {
-    WriteOctomapBt(*place, p, a.output);
+    exporting::WriteOctomapBt(*place, p, a.output);
     std::cout << "wrote " << a.output << "\n";
   }
   if (!a.png.empty()) {
-    WritePngSlice(*place, p, a.slice_z_m, a.png);
+    exporting::WriteSlicePng(*place, p, a.slice_z_m, a.png);
     std::cout << "wrote " << a.png << " (slice at z = " << a.slice_z_m << " m)\n";
   }
   if (!a.scene.empty()) {
-    Write3DScene(*place, p, a.scene);
+    exporting::WritePlaceScene(*place, p, a.scene);
     std::cout << "wrote " << a.scene << "\n";
   }
   if (!a.dynamics.empty()) {
-    WriteDynamicsPng(*place, a.dynamics);
+    exporting::WriteDynamicsPng(*place, a.dynamics);
     std::cout << "wrote " << a.dynamics << "\n";
   }
 }
@@ -176,55 +143,36 @@ struct LocaliseArgs {
 void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   const TemporalConfig cfg = LoadTemporalConfig(a.ini);
   const TemporalMap map = LoadTemporalMap(a.map);
-  const std::vector<int> orders = ParseOrders(a.orders, map.octree.max_order);
-  const std::map<Ticks, std::string> labels = ReadPlaceLabels(a.rawlog);
+  const std::vector<int> orders = ParseOrders("--order", a.orders, map.octree.max_order, "the map's max_order");
   const Localiser localiser(map, cfg.registration, cfg.localisation);
-  std::string csv = "stamp,order,truth,chosen,correct";
-  for (const PlaceMap& p : map.places) csv += ",d_" + p.name();
-  csv += "\n";
-  std::vector<uint64_t> errors(orders.size(), 0), labelled(orders.size(), 0);
-  uint64_t frames = 0;
+  std::string csv = eval::LocalisationCsvHeader(map);
   ProgressLine progress("temporal localise", 0, ctx.ShowProgress(), "frames");
-  RawlogFrameOptions ro;
-  ro.range_image_decimation = map.octree.range_image_decimation;
-  ReadRangeFrames(a.rawlog, ro, [&](const RangeFrame& f) {
-    if (!a.sensor.empty() && f.sensor_label != a.sensor) return;
-    if (f.points_sensor.empty()) return;
-    ++frames;
-    progress.Update(frames);
-    const auto observed = localiser.Observe(f);
-    const auto label = labels.find(f.stamp);
-    const std::string truth = label != labels.end() ? label->second : "";
-    for (size_t k = 0; k < orders.size(); ++k) {
-      const LocalisationResult r = localiser.Score(observed, ToUnixSeconds(f.stamp), orders[k]);
-      const std::string chosen = r.best >= 0 ? map.places[static_cast<size_t>(r.best)].name() : "none";
-      const bool correct = chosen == truth;
-      if (!truth.empty()) {
-        ++labelled[k];
-        if (!correct) ++errors[k];
-      }
-      std::string line = FormatIsoUtc(f.stamp) + " order " + std::to_string(orders[k]) + ": " + chosen;
-      if (!truth.empty()) line += std::string(" (truth ") + truth + (correct ? ", ok)" : ", WRONG)");
-      line += " d =";
-      csv += FormatIsoUtc(f.stamp) + "," + std::to_string(orders[k]) + "," + truth + "," + chosen + "," +
-             (truth.empty() ? "" : correct ? "1" : "0");
-      for (const PlaceScore& s : r.scores) {
-        line += " " + Fmt("%.3f", s.distance);
-        csv += "," + Fmt("%.4f", s.distance);
-      }
-      csv += "\n";
-      if (ctx.verbose > 0 || !ctx.quiet) std::cout << line << "\n";
-    }
-  });
+  eval::TemporalLocalisationRequest request;
+  request.orders = orders;
+  request.sensor = a.sensor;
+  request.range_image_decimation = map.octree.range_image_decimation;
+  io::RawlogSource source(a.rawlog);
+  uint64_t scored = 0;
+  const eval::TemporalLocalisationReport report =
+      eval::EvaluateTemporalLocalisation(source, map, localiser, request, [&](const eval::LocalisationTrial& t) {
+        if (t.order_index == 0) progress.Update(++scored);
+        csv += eval::LocalisationCsvRow(t);
+        if (ctx.verbose == 0 && ctx.quiet) return;
+        std::string line = FormatIsoUtc(t.stamp) + " order " + std::to_string(t.order) + ": " + t.chosen;
+        if (!t.truth.empty()) line += std::string(" (truth ") + t.truth + (t.correct() ? ", ok)" : ", WRONG)");
+        line += " d =";
+        for (const double d : t.distances) line += " " + FormatFixed(d, 3);
+        std::cout << line << "\n";
+      });
   progress.Finish();
-  if (frames == 0) throw DataError(a.rawlog + ": no range frames");
-  std::cout << "error rate per order over " << frames << " frames:\n";
-  for (size_t k = 0; k < orders.size(); ++k) {
-    if (labelled[k] == 0) {
-      std::cout << "  order " << orders[k] << ": no labelled frames\n";
+  if (report.frames == 0) throw DataError(a.rawlog + ": no range frames");
+  std::cout << "error rate per order over " << report.frames << " frames:\n";
+  for (const eval::OrderErrors& e : report.per_order) {
+    if (e.labelled == 0) {
+      std::cout << "  order " << e.order << ": no labelled frames\n";
     } else {
-      std::cout << "  order " << orders[k] << ": " << errors[k] << "/" << labelled[k] << " = "
-                << Fmt("%.3f", static_cast<double>(errors[k]) / static_cast<double>(labelled[k])) << "\n";
+      std::cout << "  order " << e.order << ": " << e.errors << "/" << e.labelled << " = " << FormatFixed(e.rate(), 3)
+                << "\n";
     }
   }
   if (!a.csv.empty()) {
@@ -245,7 +193,7 @@ void RunInfo(const std::string& path) {
     if (p.stats().frames > 0) {
       std::cout << "    observed " << FormatIsoUtc(p.stats().first) << " .. " << FormatIsoUtc(p.stats().last)
                 << ", place pose (" << p.def().pose.x << ", " << p.def().pose.y << ", "
-                << Fmt("%.1f", p.def().pose.yaw * 180 / 3.141592653589793) << " deg)\n";
+                << FormatFixed(p.def().pose.yaw * 180 / 3.141592653589793, 1) << " deg)\n";
     }
   }
 }

@@ -22,6 +22,10 @@
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
 #include "evermap/core/options.h"
+#include "evermap/core/options_file.h"
+#include "evermap/core/text.h"
+#include "evermap/export/feature_drawing.h"
+#include "evermap/export/image_file.h"
 #include "evermap/vision/angles.h"
 #include "evermap/vision/equirect_camera.h"
 #include "evermap/vision/features.h"
@@ -39,12 +43,6 @@ double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
-}
-
 // ---- configuration and images --------------------------------------------
 struct VisionConfig {
   std::optional<vision::EquirectCamera> camera;  // [vision_camera]; else from the image size
@@ -56,25 +54,15 @@ struct VisionConfig {
 
 VisionConfig LoadVisionConfig(const std::string& ini_path) {
   VisionConfig c;
-  if (ini_path.empty()) return c;
-  const config::IniFile ini = config::IniFile::Load(ini_path);
-  if (auto s = ini.OptionalSection("vision_camera")) c.camera = vision::EquirectCamera::FromConfig(*s);
-  if (auto s = ini.OptionalSection("vision_features")) {
-    c.features = config::LoadOptions<vision::FeatureOptions>(*s);
-  }
-  if (auto s = ini.OptionalSection("vision_matching")) {
-    c.matching = config::LoadOptions<vision::MatchOptions>(*s);
-  }
-  if (auto s = ini.OptionalSection("vision_yaw_histogram")) {
-    c.yaw = config::LoadOptions<vision::YawHistogramOptions>(*s);
-  }
-  if (auto s = ini.OptionalSection("vision_relative_pose")) {
-    c.pose = config::LoadOptions<vision::RelativePoseOptions>(*s);
-  }
-  // Used by one-against-many matching (localisation), not by these pairwise
-  // commands; validated so the shared file stays correct.
-  if (auto s = ini.OptionalSection("vision_shortlist")) config::LoadOptions<vision::ShortlistOptions>(*s);
-  ini.ExpectAllConsumed();
+  config::OptionsFile(ini_path)
+      .Read("vision_camera", [&](const config::IniSection& s) { c.camera = vision::EquirectCamera::FromConfig(s); })
+      .Read("vision_features", c.features)
+      .Read("vision_matching", c.matching)
+      .Read("vision_yaw_histogram", c.yaw)
+      .Read("vision_relative_pose", c.pose)
+      // One-against-many matching (localisation) only, not these pairwise commands.
+      .Accept<vision::ShortlistOptions>("vision_shortlist")
+      .Finish();
   return c;
 }
 
@@ -199,29 +187,29 @@ void RunMatch(const MatchArgs& a, AppContext& ctx) {
             << view_b.size() << " features; " << matches.size() << " matches\n";
   std::cout << "status: " << vision::PoseStatusName(pose.status) << " (" << j["model"].get<std::string>()
             << " model), " << pose.inliers << " inliers (pose " << pose.pose_inliers << ", rotation "
-            << pose.rotation_inliers << "), rms " << Fixed(vision::RadToDeg(pose.rms_error_rad), 3)
+            << pose.rotation_inliers << "), rms " << FormatFixed(vision::RadToDeg(pose.rms_error_rad), 3)
             << " deg\n";
   std::cout << "yaw: "
-            << (pose.yaw_rad ? Fixed(vision::RadToDeg(*pose.yaw_rad), 3) + " deg" : "no estimate")
+            << (pose.yaw_rad ? FormatFixed(vision::RadToDeg(*pose.yaw_rad), 3) + " deg" : "no estimate")
             << " (yaw histogram: "
-            << (yaw.yaw_rad ? Fixed(vision::RadToDeg(*yaw.yaw_rad), 3) + " deg"
+            << (yaw.yaw_rad ? FormatFixed(vision::RadToDeg(*yaw.yaw_rad), 3) + " deg"
                             : std::string(vision::YawStatusName(yaw.status)))
             << ")\n";
   if (pose.rotation) {
     const Eigen::AngleAxisd aa(*pose.rotation);
-    std::cout << "rotation: axis (" << Fixed(aa.axis().x(), 4) << ", " << Fixed(aa.axis().y(), 4)
-              << ", " << Fixed(aa.axis().z(), 4) << "), angle "
-              << Fixed(vision::RadToDeg(aa.angle()), 3) << " deg\n";
+    std::cout << "rotation: axis (" << FormatFixed(aa.axis().x(), 4) << ", " << FormatFixed(aa.axis().y(), 4)
+              << ", " << FormatFixed(aa.axis().z(), 4) << "), angle "
+              << FormatFixed(vision::RadToDeg(aa.angle()), 3) << " deg\n";
   }
   std::cout << "translation direction: "
-            << (pose.translation ? "(" + Fixed(pose.translation->x(), 4) + ", " +
-                                       Fixed(pose.translation->y(), 4) + ", " +
-                                       Fixed(pose.translation->z(), 4) + ")"
+            << (pose.translation ? "(" + FormatFixed(pose.translation->x(), 4) + ", " +
+                                       FormatFixed(pose.translation->y(), 4) + ", " +
+                                       FormatFixed(pose.translation->z(), 4) + ")"
                                  : std::string("none"))
             << "\n";
-  std::cout << "time: features " << Fixed(features_ms, 1) << " ms, matching "
-            << Fixed(matching_ms, 1) << " ms, pose " << Fixed(pose_ms, 1) << " ms, total "
-            << Fixed(total_ms, 1) << " ms\n";
+  std::cout << "time: features " << FormatFixed(features_ms, 1) << " ms, matching "
+            << FormatFixed(matching_ms, 1) << " ms, pose " << FormatFixed(pose_ms, 1) << " ms, total "
+            << FormatFixed(total_ms, 1) << " ms\n";
 }
 
 // ---- features --------------------------------------------------------------
@@ -231,14 +219,6 @@ struct FeaturesArgs {
   std::string ini;
   bool json = false;
 };
-
-// Blue (weak) to red (strong), by response rank.
-cv::Scalar RankColour(double f) {
-  const double r = std::clamp(1.5 - std::abs(4 * f - 3), 0.0, 1.0);
-  const double g = std::clamp(1.5 - std::abs(4 * f - 2), 0.0, 1.0);
-  const double b = std::clamp(1.5 - std::abs(4 * f - 1), 0.0, 1.0);
-  return cv::Scalar(255 * b, 255 * g, 255 * r);
-}
 
 std::string ImageExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -260,23 +240,7 @@ void RunFeatures(const FeaturesArgs& a, AppContext& ctx) {
   const double ms = MsSince(start);
 
   if (!a.output.empty()) {
-    cv::Mat drawn = colour.clone();
-    std::vector<size_t> order(view.size());
-    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {
-      return view.keypoints()[x].response < view.keypoints()[y].response;
-    });
-    for (size_t rank = 0; rank < order.size(); ++rank) {
-      const vision::ViewKeypoint& k = view.keypoints()[order[rank]];
-      const double f = order.size() > 1 ? double(rank) / double(order.size() - 1) : 1.0;
-      const cv::Point centre(static_cast<int>(std::lround(k.pixel.u)),
-                             static_cast<int>(std::lround(k.pixel.v)));
-      const int radius = std::max(2, static_cast<int>(std::lround(k.size_px / 2)));
-      cv::circle(drawn, centre, radius, RankColour(f), 1, cv::LINE_AA);
-    }
-    std::vector<uint8_t> encoded;
-    if (!cv::imencode(ext, drawn, encoded)) throw IoError(a.output + ": could not encode the image");
-    WriteFileAtomically(a.output, encoded);
+    exporting::WriteImage(a.output, exporting::DrawFeatures(colour, view), ext);
     ctx.logger.Info("features drawn to " + a.output);
   }
   nlohmann::json j = {{"image", a.image},
@@ -290,7 +254,7 @@ void RunFeatures(const FeaturesArgs& a, AppContext& ctx) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << a.image << ": " << view.size() << " " << j["detector"].get<std::string>()
-              << " features in " << Fixed(ms, 1) << " ms"
+              << " features in " << FormatFixed(ms, 1) << " ms"
               << (a.output.empty() ? "" : ", drawn to " + a.output) << "\n";
   }
 }

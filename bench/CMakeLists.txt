@@ -9,6 +9,10 @@ evermap_add_benchmark(temporal SOURCES bench_temporal.cpp DEPS evermap::temporal
 evermap_add_benchmark(sim_office SOURCES bench_sim_office.cpp DEPS evermap::sim)
 target_compile_definitions(bench_sim_office PRIVATE EVERMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 evermap_add_benchmark(map SOURCES bench_map.cpp DEPS evermap::map evermap::io mrpt::obs)
-evermap_add_benchmark(map_store SOURCES bench_map_store.cpp ${PROJECT_SOURCE_DIR}/tests/map/store_fixtures.cpp DEPS evermap::map)
-target_include_directories(bench_map_store PRIVATE ${PROJECT_SOURCE_DIR}/tests/map)
+# The synthetic maps come from the test fixtures (tests/support).
+if(TARGET evermap::test_store_fixtures)
+  evermap_add_benchmark(map_store SOURCES bench_map_store.cpp DEPS evermap::map evermap::test_store_fixtures)
+else()
+  message(STATUS "evermap: bench_map_store needs EVERMAP_TESTS=ON (its fixtures live in tests/support)")
+endif()
 target_compile_definitions(bench_map PRIVATE EVERMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

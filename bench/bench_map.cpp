@@ -5,41 +5,27 @@
 //   BM_Localise100Nodes   - one localisation query against a 100-node map
 //                           (target <= 30 ms), static and adaptive views.
 #include <benchmark/benchmark.h>
-#include <mrpt/obs/CObservationImage.h>
-#include <mrpt/obs/CObservationOdometry.h>
 
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "evermap/io/rawlog_reader.h"
+#include "evermap/io/rawlog_source.h"
 #include "evermap/map/daily_update.h"
+#include "evermap/map/keyframe_reader.h"
 #include "evermap/map/localiser.h"
 #include "evermap/map/teach.h"
-#include "evermap/vision/observation_view.h"
 
 namespace {
 
 using namespace evermap;
 
 std::vector<map::Keyframe> ReadKeyframes(const std::string& name) {
-  const vision::EquirectCamera camera(1024, 320, -0.5235987755982988, 0.7853981633974483);
-  vision::FeatureExtractor extractor(vision::FeatureOptions{});
-  std::vector<map::Keyframe> out;
-  std::optional<evermap::Pose2D> odometry;
-  io::ReadObservations(
-      std::string(EVERMAP_SOURCE_DIR) + "/rawlogs/" + name, io::RawlogScanOptions{},
-      [&](uint64_t, const std::shared_ptr<mrpt::obs::CObservation>& obs) {
-        if (const auto* o = dynamic_cast<const mrpt::obs::CObservationOdometry*>(obs.get())) {
-          odometry = evermap::Pose2D{o->odometry.x(), o->odometry.y(), o->odometry.phi()};
-        } else if (const auto* i = dynamic_cast<const mrpt::obs::CObservationImage*>(obs.get())) {
-          if (obs->sensorLabel != "PANO" || !odometry) return;
-          out.push_back({obs->timestamp.time_since_epoch().count(), *odometry,
-                         vision::ViewFromObservation(*i, camera, extractor)});
-        }
-      });
-  return out;
+  io::RawlogSource source(std::string(EVERMAP_SOURCE_DIR) + "/rawlogs/" + name);
+  map::KeyframeReadOptions options;
+  options.camera = vision::EquirectCamera(1024, 320, -0.5235987755982988, 0.7853981633974483);
+  return map::ReadKeyframes(source, options).keyframes;
 }
 
 struct Data {

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "evermap/spectral/spectral_array.h"
-#include "evermap/temporal/exports.h"
+#include "evermap/temporal/place_measures.h"
 #include "evermap/temporal/place_map.h"
 
 namespace {

@@ -7,6 +7,7 @@ evermap_add_module(core
     src/error.cpp
     src/ini.cpp
     src/logging.cpp
+    src/option_table.cpp
     src/options.cpp
     src/pose2d.cpp
     src/progress.cpp

@@ -3,7 +3,9 @@ evermap_add_module(io
     src/byte_source.cpp
     src/entry_codec.cpp
     src/entry_decoder.cpp
+    src/observation_source.cpp
     src/rawlog_scan.cpp
+    src/rawlog_source.cpp
     src/rawlog_reader.cpp
     src/rawlog_summary.cpp
     src/rawlog_writer.cpp

@@ -17,9 +17,10 @@ set(EVERMAP_MAP_STORE_SOURCES
   src/node_codec.cpp
 )
 
-# Pipelines: teach, daily update, localisation.
+# Pipelines: keyframes from a source, teach, daily update, localisation.
 set(EVERMAP_MAP_PIPELINE_SOURCES
   src/daily_update.cpp
+  src/keyframe_reader.cpp
   src/localiser.cpp
   src/map_options.cpp
   src/teach.cpp
@@ -44,4 +45,6 @@ evermap_add_module(map
     nlohmann_json::nlohmann_json
     Threads::Threads
     # pipelines
+    evermap::io
+    mrpt::obs
 )

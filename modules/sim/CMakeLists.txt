@@ -52,7 +52,7 @@ set(EVERMAP_SIM_ROBOT_SOURCES
   src/rig_options.cpp
   src/robot.cpp
   src/route_follower.cpp
-  src/world_export.cpp
+  src/sim_source.cpp
 )
 
 evermap_add_module(sim
@@ -62,6 +62,7 @@ evermap_add_module(sim
     ${EVERMAP_SIM_ROBOT_SOURCES}
   PUBLIC_DEPS
     evermap::core
+    evermap::io
     evermap::vision
     Eigen3::Eigen
     opencv_core
@@ -73,13 +74,5 @@ evermap_add_module(sim
     mrpt::obs
     mrpt::kinematics
     mrpt::maps
-    mrpt::opengl
     mrpt::img
 )
-
-# MRPT 2.5's opengl classes (CBox, CSphere, ...) require 32-byte alignment
-# that their make_shared-based Create() does not guarantee; UBSan flags the
-# inline MRPT code instantiated here. Exempt only this file from that check.
-if(EVERMAP_SANITIZERS MATCHES "undefined")
-  set_source_files_properties(src/world_export.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
-endif()

@@ -2,6 +2,7 @@ evermap_add_module(spectral
   SOURCES
     src/fft_plan_cache.cpp
     src/model_file.cpp
+    src/model_scoring.cpp
     src/nonuniform_model.cpp
     src/order_selection.cpp
     src/outlier_set.cpp

@@ -1,12 +1,11 @@
 evermap_add_module(temporal
   SOURCES
-    src/exports.cpp
-    src/export_scene.cpp
     src/frame.cpp
     src/localisation.cpp
     src/map_builder.cpp
     src/place_map.cpp
-    src/rawlog_frames.cpp
+    src/place_measures.cpp
+    src/range_frames.cpp
     src/registration.cpp
     src/spectral_octree.cpp
     src/temporal_map.cpp
@@ -19,9 +18,5 @@ evermap_add_module(temporal
     octomath
   PRIVATE_DEPS
     evermap::io
-    opencv_core opencv_imgproc opencv_imgcodecs
     mrpt::obs
-    mrpt::opengl
-    mrpt::io
-    mrpt::serialization
 )

@@ -13,6 +13,7 @@ evermap_add_module(vision
     src/planar_pose.cpp
     src/general_pose.cpp
     src/pose_geometry.cpp
+    src/pose_refinement.cpp
     src/relative_pose.cpp
     src/relative_pose_options.cpp
     src/spherical_view.cpp

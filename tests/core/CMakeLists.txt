@@ -4,13 +4,14 @@ evermap_add_test(core
     test_byte_io.cpp
     test_container.cpp
     test_ini.cpp
+    test_option_table.cpp
     test_options.cpp
     test_pose2d.cpp
     test_progress.cpp
     test_sha256.cpp
     test_text.cpp
     test_time.cpp
-  DEPS evermap::core
+  DEPS evermap::core evermap::test_support
   LABELS core)
 
 evermap_add_test(ini_files

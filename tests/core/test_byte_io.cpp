@@ -12,23 +12,12 @@
 #include "evermap/core/byte_io.h"
 #include "evermap/core/crc32.h"
 #include "evermap/core/error.h"
+#include "error_messages.h"
 
 namespace evermap {
 namespace {
 
-// Runs `fn`, expects a DataError and returns its message.
-std::string DataErrorMessage(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const DataError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected DataError, got another exception: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "expected DataError, nothing was thrown";
-  return {};
-}
+using evermap::testing::DataErrorMessage;
 
 std::vector<uint8_t> EncodeVarU64(uint64_t v) {
   ByteWriter w;

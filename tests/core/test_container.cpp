@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <limits>
 #include <random>
 #include <string>
@@ -14,6 +13,7 @@
 #include "evermap/core/container.h"
 #include "evermap/core/crc32.h"
 #include "evermap/core/error.h"
+#include "error_messages.h"
 
 namespace evermap {
 namespace {
@@ -22,18 +22,7 @@ namespace fs = std::filesystem;
 
 constexpr FourCC kKind("EVTM");
 
-std::string DataErrorMessage(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const DataError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected DataError, got another exception: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "expected DataError, nothing was thrown";
-  return {};
-}
+using evermap::testing::DataErrorMessage;
 
 bool Contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "evermap/core/error.h"
+#include "error_messages.h"
 
 namespace evermap::config {
 namespace {
@@ -30,17 +31,7 @@ constexpr double kPi = std::numbers::pi;
 
 IniFile Parse(const std::string& text) { return IniFile::FromString(text, "ini/map.ini"); }
 
-// The message of the ConfigError `f` throws (a test failure if it does not).
-template <class F>
-std::string ConfigErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ConfigError thrown";
-  return "";
-}
+using evermap::testing::ConfigErrorOf;
 
 // The message of reading `key` from [s] of "[s]\nkey = <value>".
 template <class Read>

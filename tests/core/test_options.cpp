@@ -13,20 +13,12 @@
 
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
+#include "error_messages.h"
 
 namespace evermap::config {
 namespace {
 
-template <class F>
-std::string ConfigErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no ConfigError thrown";
-  return "";
-}
+using evermap::testing::ConfigErrorOf;
 
 // A component's options written the way options.h tells every component to.
 struct PlacementOptions {

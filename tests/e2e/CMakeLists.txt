@@ -7,8 +7,12 @@ evermap_add_test(e2e
     test_spectral_cli.cpp
     test_temporal_cli.cpp
     test_vision_cli.cpp
-    ../vision/panorama_fixtures.cpp
-  DEPS evermap::test_support nlohmann_json::nlohmann_json
-    evermap::vision opencv_core opencv_imgproc opencv_imgcodecs
+  DEPS evermap::test_support evermap::test_panoramas nlohmann_json::nlohmann_json
+    evermap::vision opencv_core opencv_imgproc opencv_imgcodecs mrpt::opengl
   LABELS e2e)
 add_dependencies(test_e2e evermap_cli)
+# test_temporal_cli.cpp loads a .3Dscene back, instantiating MRPT opengl code
+# (see modules/export/CMakeLists.txt).
+if(EVERMAP_SANITIZERS MATCHES "undefined")
+  set_source_files_properties(test_temporal_cli.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
+endif()

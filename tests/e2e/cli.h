@@ -17,7 +17,7 @@ inline CommandResult Evermap(const std::string& args) {
 // For commands that build or update maps: LeakSanitizer's exit-time tracer
 // crashes ("Tracer caught signal 11", exit 86) when two `evermap map build`
 // processes of the ASan build run at once, although each passes alone. Leak
-// checks of that code run in-process (test_map_pipeline, test_map_store,
+// checks of that code run in-process (test_map_pipeline_sim, test_map_store,
 // test_temporal); AddressSanitizer and UBSan stay on for the CLI.
 inline CommandResult EvermapWithoutLeakCheck(const std::string& args) {
   return RunCommand("LSAN_OPTIONS=detect_leaks=0 " + ShellQuote(EvermapBinary()) + " " + args);

@@ -78,6 +78,30 @@ TEST(SpectralCli, BadInputIsAClearError) {
   r = Evermap("spectral eval --train " + Door("day8.txt") + " --test " + Door("day9.txt") +
               " --sample-period 1 --orders 3-1");
   EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--orders \"3-1\": empty range"), std::string::npos) << r.err;
+  r = Evermap("spectral eval --train " + Door("day8.txt") + " --test " + Door("day9.txt") +
+              " --sample-period 1 --orders 1,x");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--orders \"1,x\": expected orders in 0..4096"), std::string::npos) << r.err;
+}
+
+// One order grammar for every command (app/orders_arg.h): a..b, a-b, and lists.
+TEST(SpectralCli, OrderListsInEveryForm) {
+  for (const std::string orders : {"0..2", "0-2", "0,1,2"}) {
+    const auto r = Evermap("spectral eval --json --train " + Door("day8.txt") + " --test " + Door("day9.txt") +
+                           " --sample-period 1 --kind uniform --orders " + orders);
+    ASSERT_EQ(r.exit_code, 0) << orders << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["orders"].size(), 3u) << orders;
+    for (int o = 0; o < 3; ++o) EXPECT_EQ(j["orders"][o]["order"], o) << orders;
+  }
+  const auto r = Evermap("spectral eval --json --train " + Door("day8.txt") + " --test " + Door("day9.txt") +
+                         " --sample-period 1 --kind uniform --orders 2,0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["orders"].size(), 2u);
+  EXPECT_EQ(j["orders"][0]["order"], 2);
+  EXPECT_EQ(j["orders"][1]["order"], 0);
 }
 
 }  // namespace

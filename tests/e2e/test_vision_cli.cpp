@@ -1,5 +1,5 @@
 // `evermap vision ...` end to end on real photos used as panoramas
-// (tests/vision/panorama_fixtures.h): a circular shift by dx columns is an
+// (tests/support/panorama_fixtures.h): a circular shift by dx columns is an
 // exact yaw of 360 deg * dx / W.
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "../vision/panorama_fixtures.h"
+#include "panorama_fixtures.h"
 #include "cli.h"
 
 namespace evermap::testing {

@@ -1,13 +1,16 @@
-# Exports of a hybrid map: JSON, .3Dscene, PNG, .graph.
+# Exports: of a hybrid map (JSON, .3Dscene, PNG, .graph), of a place's
+# temporal map (.bt, PNGs, .3Dscene), of the simulated world, feature drawing.
 evermap_add_test(export
   SOURCES
+    test_feature_drawing.cpp
     test_map_export.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/../map/store_fixtures.cpp
-  DEPS evermap::export evermap::test_support nlohmann_json::nlohmann_json mrpt::opengl opencv_core
-       opencv_imgcodecs
+    test_temporal_export.cpp
+    test_world_export.cpp
+  DEPS evermap::export evermap::test_support evermap::test_store_fixtures evermap::test_synthetic_place
+       nlohmann_json::nlohmann_json mrpt::opengl octomap
+       opencv_core opencv_imgcodecs
   LABELS export)
-target_include_directories(test_export PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../map)
-# Loading the scene back instantiates MRPT opengl code (see modules/export).
+# Loading scenes back instantiates MRPT opengl code (see modules/export).
 if(EVERMAP_SANITIZERS MATCHES "undefined")
-  set_source_files_properties(test_map_export.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
+  set_source_files_properties(test_map_export.cpp test_temporal_export.cpp test_world_export.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
 endif()

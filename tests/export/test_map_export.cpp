@@ -189,5 +189,39 @@ TEST(MapExport, EmptyMapExports) {
   EXPECT_EQ(scene.getViewport("main")->size(), 2u);
 }
 
+TEST(MapExport, InfoJsonDescribesNodesAsTheSummaryDoes) {
+  const map::HybridMap m = TestMap();
+  map::BundleManifest manifest;
+  manifest.saved_utc = "2026-11-03T00:00:00Z";
+  manifest.files = {{"map.evmm", 10, "ab"}, {"nodes.evmn", 32, "cd"}};
+  const auto info = nlohmann::json::parse(MapInfoJson(m, manifest, "office.evmap"));
+  const auto summary = nlohmann::json::parse(MapSummaryJson(m));
+  EXPECT_EQ(info.at("format"), "evermap map info");
+  EXPECT_EQ(info.at("version"), 1);
+  EXPECT_EQ(info.at("map"), "office.evmap");
+  EXPECT_EQ(info.at("nodes"), m.nodes.size());
+  EXPECT_EQ(info.at("total_bytes"), 42u);
+  EXPECT_EQ(info.at("files").at("nodes.evmn").at("size"), 32u);
+  // One schema per object: every node reads the same in both documents.
+  EXPECT_EQ(info.at("node_table"), summary.at("nodes"));
+  EXPECT_TRUE(info.at("node_table")[0].at("pose").contains("yaw_deg"));
+}
+
+TEST(MapExport, InvalidOptionsAreRefused) {
+  const map::HybridMap m = TestMap();
+  TopViewOptions top;
+  top.pixels_per_m = 0.0;
+  EXPECT_EQ(top.Validate(), "pixels_per_m = 0: must be a number in (0, 10000]");
+  EXPECT_THROW(RenderTopViewPng(m, top), ConfigError);
+  top = TopViewOptions{};
+  top.margin_px = -1;
+  EXPECT_TRUE(top.Validate().has_value());
+  SceneExportOptions scene;
+  EXPECT_FALSE(scene.Validate().has_value());
+  scene.sphere_radius_m = -0.5;
+  EXPECT_EQ(scene.Validate(), "sphere_radius_m = -0.5: must be a number in (0, 100]");
+  EXPECT_THROW(EncodeMapScene(m, scene), ConfigError);
+}
+
 }  // namespace
 }  // namespace evermap::exporting

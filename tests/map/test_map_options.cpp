@@ -23,6 +23,55 @@ TEST(MapOptions, DefaultsAreValid) {
   EXPECT_FALSE(LocaliseOptions{}.Validate());
 }
 
+// The angle keys are declared once (degrees in the file, radians in the
+// struct): an absent key leaves the struct's radians exactly, and Validate
+// reports the radian member against the degree range in radians.
+TEST(MapOptions, AngleDefaultsComeFromTheStruct) {
+  const config::IniFile ini =
+      config::IniFile::FromString("[map_teach]\n[map_update]\n", "test.ini");
+  const PipelineOptions o = PipelineOptionsFromIni(ini);
+  const TeachOptions teach;
+  EXPECT_EQ(o.teach.odometry_min_rot_std_rad, teach.odometry_min_rot_std_rad);
+  EXPECT_EQ(o.teach.visual_yaw_std_rad, teach.visual_yaw_std_rad);
+  EXPECT_EQ(o.teach.visual_direction_std_rad, teach.visual_direction_std_rad);
+  EXPECT_EQ(o.update.match_inlier_threshold_rad, UpdateOptions{}.match_inlier_threshold_rad);
+  // ... and they are the degrees the comments state.
+  const config::IniFile explicit_ini = config::IniFile::FromString(
+      "[map_teach]\nodometry_min_rot_std_deg = 0.5\nvisual_yaw_std_deg = 2\n"
+      "visual_direction_std_deg = 10\n[map_update]\nmatch_inlier_threshold_deg = 1.5\n",
+      "test.ini");
+  const PipelineOptions e = PipelineOptionsFromIni(explicit_ini);
+  EXPECT_EQ(e.teach.odometry_min_rot_std_rad, teach.odometry_min_rot_std_rad);
+  EXPECT_EQ(e.teach.visual_yaw_std_rad, teach.visual_yaw_std_rad);
+  EXPECT_EQ(e.teach.visual_direction_std_rad, teach.visual_direction_std_rad);
+  EXPECT_EQ(e.update.match_inlier_threshold_rad, UpdateOptions{}.match_inlier_threshold_rad);
+}
+
+TEST(MapOptions, ValidateNamesFieldValueAndRule) {
+  TeachOptions teach;
+  teach.visual_yaw_std_rad = 2.0;
+  EXPECT_EQ(teach.Validate(), "visual_yaw_std_rad = 2: must be a number in (0, 1.5707963267948966]");
+  teach = TeachOptions{};
+  teach.min_node_gap_m = 3.0;
+  EXPECT_EQ(teach.Validate(), "min_node_gap_m = 3: must be <= node_spacing_m");
+  UpdateOptions update;
+  update.day_boundary_h = 24.0;
+  EXPECT_EQ(update.Validate(), "day_boundary_h = 24: must be a number in [0, 24)");
+  LocaliseOptions localise;
+  localise.shortlist_size = 0;
+  EXPECT_EQ(localise.Validate(), "shortlist_size = 0: must be a number in [1, 1e+05]");
+  // Through the file: the reader's message, in the file's unit.
+  try {
+    PipelineOptionsFromIni(
+        config::IniFile::FromString("[map_teach]\nvisual_yaw_std_deg = 91\n", "bad.ini"));
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "bad.ini [map_teach] visual_yaw_std_deg = \"91\": expected an angle (degrees) in "
+              "(0, 90]");
+  }
+}
+
 TEST(MapOptions, ReadsEveryKey) {
   const config::IniFile ini = config::IniFile::FromString(
       "[map_teach]\nnode_spacing_m = 1.5\nsimilarity_drop_min = 20\nvisual_yaw_std_deg = "

@@ -3,15 +3,19 @@
 // simulator), localisation accuracy against ground truth and the paper's
 // effect (Dayoub et al. §4): the adaptive view becomes more similar to the
 // day's views than the static teach view.
+//
+// Every test reads one fixture built once for the suite (SetUpTestSuite):
+// the ten recorded days are the expensive part, so tests/map/CMakeLists.txt
+// runs this whole program as one ctest entry.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <vector>
 
-#include "evermap/core/error.h"
 #include "evermap/core/time.h"
 #include "evermap/map/daily_update.h"
 #include "evermap/map/localiser.h"
@@ -68,7 +72,7 @@ class PipelineSim : public ::testing::Test {
 // Ground-truth position of node n (its teach keyframe).
 const Pose2D& NodeTruth(NodeId n) { return g->teach.truth[g->taught.report.node_keyframes[n]]; }
 
-void CheckTeachPlacesTenNodesAtTheConfiguredSpacing() {
+TEST_F(PipelineSim, TeachPlacesTenNodesAtTheConfiguredSpacing) {
   const TeachReport& r = g->taught.report;
   std::printf(
       "teach: %zu keyframes, %.2f m travelled, %zu nodes, %zu odometry + %zu visual edges, %zu "
@@ -81,31 +85,108 @@ void CheckTeachPlacesTenNodesAtTheConfiguredSpacing() {
     const double d = Distance(NodeTruth(n - 1), NodeTruth(n));
     EXPECT_NEAR(d, g->options.teach.node_spacing_m, 0.4) << "nodes " << n - 1 << " and " << n;
   }
-  // The loop closes: the last node is near the first and they share a visual edge.
+  EXPECT_EQ(r.odometry_edges, 9u);
+}
+
+TEST_F(PipelineSim, TeachClosesTheLoopWithAVisualEdge) {
+  // The last node is near the first and they share a visual edge.
+  ASSERT_EQ(g->taught.map.nodes.size(), 10u);
   EXPECT_LT(Distance(NodeTruth(9), NodeTruth(0)), 2.0 * g->options.teach.node_spacing_m);
   bool loop_edge = false;
   for (const GraphEdge& e : g->taught.map.graph.edges) {
     if (e.kind == EdgeKind::kVisual && e.from == 0 && e.to == 9) loop_edge = true;
   }
   EXPECT_TRUE(loop_edge);
-  EXPECT_EQ(r.odometry_edges, 9u);
-  // Pose error against ground truth (node 0's true pose as the map frame):
-  // the optimised graph must not be worse than raw odometry.
-  EXPECT_TRUE(r.optimised) << r.optimiser_summary;
-  double odo_error = 0, map_error = 0;
-  const Pose2D& odo0 = g->teach.keyframes[r.node_keyframes[0]].odometry;
-  for (NodeId n = 0; n < 10; ++n) {
-    const Pose2D odo = Between(odo0, g->teach.keyframes[r.node_keyframes[n]].odometry);
-    odo_error += Distance(Compose(NodeTruth(0), odo), NodeTruth(n)) / 10.0;
-    map_error +=
-        Distance(Compose(NodeTruth(0), g->taught.map.graph.poses.at(n)), NodeTruth(n)) / 10.0;
-  }
-  std::printf("teach: mean node position error odometry %.3f m, optimised %.3f m (%s)\n", odo_error,
-              map_error, r.optimiser_summary.c_str());
-  EXPECT_LE(map_error, odo_error + 0.02);
 }
 
-void CheckSimilarityDropPlacesNodesEarly() {
+// Mean position error of the nodes' poses in `poses` (relative to node 0)
+// against ground truth, node 0's true pose being the map frame.
+double MeanNodeError(const std::vector<Pose2D>& poses, const std::vector<size_t>& node_keyframes,
+                     const SimRun& run) {
+  double sum = 0;
+  for (size_t n = 0; n < poses.size(); ++n) {
+    sum += Distance(Compose(run.truth[node_keyframes[0]], poses[n]), run.truth[node_keyframes[n]]);
+  }
+  return sum / static_cast<double>(poses.size());
+}
+
+// The nodes' odometry poses relative to node 0 (what the graph starts from).
+std::vector<Pose2D> OdometryNodePoses(const std::vector<Keyframe>& keyframes,
+                                      const std::vector<size_t>& node_keyframes) {
+  std::vector<Pose2D> out;
+  const Pose2D& odo0 = keyframes[node_keyframes[0]].odometry;
+  for (size_t k : node_keyframes) out.push_back(Between(odo0, keyframes[k].odometry));
+  return out;
+}
+
+std::vector<Pose2D> GraphNodePoses(const TeachResult& t) {
+  std::vector<Pose2D> out;
+  for (NodeId n = 0; n < t.report.node_keyframes.size(); ++n) out.push_back(t.map.graph.poses.at(n));
+  return out;
+}
+
+// The run's keyframes with a systematic odometry error added, as from a
+// miscalibrated wheel: every increment between consecutive keyframes turns
+// by an extra `yaw_per_m_rad` per metre driven and is `scale` times longer.
+std::vector<Keyframe> WithOdometryDrift(const std::vector<Keyframe>& keyframes, double yaw_per_m_rad,
+                                        double scale) {
+  std::vector<Keyframe> out = keyframes;
+  for (size_t i = 1; i < out.size(); ++i) {
+    const Pose2D step = Between(keyframes[i - 1].odometry, keyframes[i].odometry);
+    const double length = std::hypot(step.x, step.y);
+    out[i].odometry = Compose(out[i - 1].odometry,
+                              Pose2D{scale * step.x, scale * step.y, step.yaw + yaw_per_m_rad * length});
+  }
+  return out;
+}
+
+// Teach without the optimiser: its graph must hold exactly the odometry, so
+// the error checks below compare the optimiser against a no-op.
+double UnoptimisedNodeError(const SimRun& run) {
+  PipelineOptions o = g->options;
+  o.teach.optimise = false;
+  const TeachResult raw = Teach(run.keyframes, o);
+  return MeanNodeError(GraphNodePoses(raw), raw.report.node_keyframes, run);
+}
+
+// The simulator's odometry is already good on the teach run (measured: mean
+// node error 0.111 m from odometry, 0.105 m optimised): the optimiser must
+// still gain at least half of the measured 6 mm.
+TEST_F(PipelineSim, OptimiserImprovesOnOdometry) {
+  const TeachReport& r = g->taught.report;
+  ASSERT_EQ(g->taught.map.nodes.size(), 10u);
+  EXPECT_TRUE(r.optimised) << r.optimiser_summary;
+  const double odo_error =
+      MeanNodeError(OdometryNodePoses(g->teach.keyframes, r.node_keyframes), r.node_keyframes, g->teach);
+  const double map_error = MeanNodeError(GraphNodePoses(g->taught), r.node_keyframes, g->teach);
+  std::printf("teach: mean node position error odometry %.3f m, optimised %.3f m (%s)\n", odo_error,
+              map_error, r.optimiser_summary.c_str());
+  EXPECT_NEAR(UnoptimisedNodeError(g->teach), odo_error, 1e-9);
+  EXPECT_LE(map_error, odo_error - 0.003);
+}
+
+// The teach run with a miscalibrated wheel added (2 deg of extra turn per
+// metre, 3 % too long): the visual edges and the loop closure must pull the
+// nodes back. Measured: 10 nodes, 10 visual edges, mean node error 0.838 m
+// from odometry, 0.180 m optimised (ratio 0.21); required: ratio <= 0.35.
+TEST_F(PipelineSim, OptimiserCorrectsInjectedOdometryDrift) {
+  SimRun drifted = g->teach;
+  drifted.keyframes = WithOdometryDrift(g->teach.keyframes, 2.0 * std::numbers::pi / 180.0, 1.03);
+  const TeachResult t = Teach(drifted.keyframes, g->options);
+  ASSERT_TRUE(t.report.optimised) << t.report.optimiser_summary;
+  ASSERT_GE(t.map.nodes.size(), 9u);
+  const double odo_error = MeanNodeError(OdometryNodePoses(drifted.keyframes, t.report.node_keyframes),
+                                         t.report.node_keyframes, drifted);
+  const double map_error = MeanNodeError(GraphNodePoses(t), t.report.node_keyframes, drifted);
+  std::printf("drifted teach: %zu nodes, %zu visual edges, mean node position error odometry %.3f m, "
+              "optimised %.3f m\n",
+              t.map.nodes.size(), t.report.visual_edges, odo_error, map_error);
+  EXPECT_GT(odo_error, 0.5) << "the injected drift no longer shows in the odometry";
+  EXPECT_NEAR(UnoptimisedNodeError(drifted), odo_error, 1e-9);
+  EXPECT_LE(map_error, 0.35 * odo_error);
+}
+
+TEST_F(PipelineSim, SimilarityDropPlacesNodesEarly) {
   // A threshold no pair of views reaches: a node as soon as min_node_gap_m
   // has been travelled since the last one.
   PipelineOptions o = g->options;
@@ -125,19 +206,6 @@ void CheckSimilarityDropPlacesNodesEarly() {
     EXPECT_GE(at[nodes[n]] - at[nodes[n - 1]], 0.5 - 1e-9) << n;
     EXPECT_LT(at[nodes[n]] - at[nodes[n - 1]], 1.0) << n;
   }
-}
-
-TEST(Teach, RejectsBadInput) {
-  const PipelineOptions o;
-  EXPECT_THROW(Teach({}, o), DataError);
-  std::vector<Keyframe> k(2);
-  k[0].stamp = 10;
-  k[1].stamp = 5;
-  EXPECT_THROW(Teach(k, o), DataError);
-  PipelineOptions bad;
-  bad.teach.node_spacing_m = -1;
-  k[1].stamp = 20;
-  EXPECT_THROW(Teach(k, bad), ConfigError);
 }
 
 // Panoramas within 0.5 m of a node's true position and the node they must
@@ -186,8 +254,8 @@ void ExpectLocalises(ViewMode mode) {
   EXPECT_GE(rate, 0.95);
 }
 
-void CheckLocalisesPanoramasNearNodesStatic() { ExpectLocalises(ViewMode::kStatic); }
-void CheckLocalisesPanoramasNearNodesAdaptive() { ExpectLocalises(ViewMode::kAdaptive); }
+TEST_F(PipelineSim, LocalisesPanoramasNearNodesStatic) { ExpectLocalises(ViewMode::kStatic); }
+TEST_F(PipelineSim, LocalisesPanoramasNearNodesAdaptive) { ExpectLocalises(ViewMode::kAdaptive); }
 
 double Mean(const std::vector<double>& v) {
   double s = 0;
@@ -207,7 +275,7 @@ double Std(const std::vector<double>& v) {
 // default n = 3 that is the route's fifth day (calendar day 6, the teach day
 // being day 1). From then on the adaptive view must beat the static one on
 // at least 80 % of the updated nodes of every day.
-void CheckAdaptiveViewBecomesMoreSimilarThanTheStaticView() {
+TEST_F(PipelineSim, AdaptiveViewBecomesMoreSimilarThanTheStaticView) {
   const int first_better_update = g->options.memory.stm_stages + 1;  // 0-based index of the update
   std::vector<double> all_static, all_adaptive;
   for (size_t u = 0; u < g->updates.size(); ++u) {
@@ -240,7 +308,7 @@ void CheckAdaptiveViewBecomesMoreSimilarThanTheStaticView() {
   EXPECT_GT(Mean(all_adaptive), Mean(all_static));
 }
 
-void CheckMemoryStaysBoundedAndConsistent() {
+TEST_F(PipelineSim, MemoryStaysBoundedAndConsistent) {
   for (const auto& [id, node] : g->updated.nodes) {
     EXPECT_EQ(node.days.size(), static_cast<size_t>(kRouteDays)) << "node " << id;
     const size_t ltm = node.adaptive.memory().Count(memory::Store::kLongTerm);
@@ -259,7 +327,7 @@ void CheckMemoryStaysBoundedAndConsistent() {
   EXPECT_EQ(g->updated.applied_days.size(), static_cast<size_t>(kRouteDays));
 }
 
-void CheckReapplyingADayIsANoOp() {
+TEST_F(PipelineSim, ReapplyingADayIsANoOp) {
   HybridMap again = g->updated;
   const UpdateResult r = ApplyDailyUpdate(again, g->route.keyframes, g->options);
   ASSERT_EQ(r.days.size(), static_cast<size_t>(kRouteDays));
@@ -270,7 +338,7 @@ void CheckReapplyingADayIsANoOp() {
   EXPECT_TRUE(again == g->updated);
 }
 
-void CheckUpdateIsDeterministic() {
+TEST_F(PipelineSim, UpdateIsDeterministic) {
   HybridMap a = g->before_day.back();
   HybridMap b = g->before_day.back();
   std::vector<Keyframe> last;
@@ -282,43 +350,6 @@ void CheckUpdateIsDeterministic() {
   ApplyDailyUpdate(b, last, g->options);
   EXPECT_TRUE(a == b);
   EXPECT_TRUE(a == g->updated);
-}
-
-// One test over the shared fixture: CTest runs every test in its own
-// process, and the fixture (ten recorded days) is the expensive part.
-TEST_F(PipelineSim, TeachUpdateLocaliseOnTenSimulatedDays) {
-  {
-    SCOPED_TRACE("TeachPlacesTenNodesAtTheConfiguredSpacing");
-    CheckTeachPlacesTenNodesAtTheConfiguredSpacing();
-  }
-  {
-    SCOPED_TRACE("SimilarityDropPlacesNodesEarly");
-    CheckSimilarityDropPlacesNodesEarly();
-  }
-  {
-    SCOPED_TRACE("LocalisesPanoramasNearNodesStatic");
-    CheckLocalisesPanoramasNearNodesStatic();
-  }
-  {
-    SCOPED_TRACE("LocalisesPanoramasNearNodesAdaptive");
-    CheckLocalisesPanoramasNearNodesAdaptive();
-  }
-  {
-    SCOPED_TRACE("AdaptiveViewBecomesMoreSimilarThanTheStaticView");
-    CheckAdaptiveViewBecomesMoreSimilarThanTheStaticView();
-  }
-  {
-    SCOPED_TRACE("MemoryStaysBoundedAndConsistent");
-    CheckMemoryStaysBoundedAndConsistent();
-  }
-  {
-    SCOPED_TRACE("ReapplyingADayIsANoOp");
-    CheckReapplyingADayIsANoOp();
-  }
-  {
-    SCOPED_TRACE("UpdateIsDeterministic");
-    CheckUpdateIsDeterministic();
-  }
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ evermap_add_test(sim_robot
     test_robot.cpp
     test_sensors.cpp
     test_recorder.cpp
+    test_sim_source.cpp
     test_mrpt_navigator.cpp
   DEPS evermap::sim evermap::io evermap::test_support mrpt::obs mrpt::maps mrpt::io mrpt::serialization
     mrpt::nav mrpt::config

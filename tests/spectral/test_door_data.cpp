@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -47,9 +48,26 @@ TEST(DoorData, FilesHaveTheDocumentedSizes) {
   EXPECT_EQ(ReadStates("day9.txt").size(), 86400u);
 }
 
-TEST(DoorData, ReproducesTheReferenceErrorTableWithBins1To99) {
+// Error (%) on day 8 and day 9 of the model trained on the week, per order.
+struct DayErrors {
+  double day8, day9;
+};
+
+// The public FreMEn reference algorithm (tests/data/door-1hz/README.md),
+// FFT bins 1..99, orders 0..3: the known truth, within 1 percentage point.
+constexpr DayErrors kReference[] = {{35.8, 26.7}, {11.6, 10.6}, {3.2, 4.7}, {11.1, 9.5}};
+
+// This implementation, measured for orders 0..5 (identical for bins 1..99
+// and the whole range on this data) and stored here: a regression moves an
+// error by more than 0.05 points (43 of 86400 samples) or an outlier count
+// by more than 5. Order 3 onwards overfits the week: day 9 gets worse.
+constexpr DayErrors kMeasured[] = {{35.812, 26.653}, {11.588, 10.627}, {3.234, 4.693},
+                                   {11.097, 9.450},  {8.344, 17.699},  {7.163, 18.646}};
+constexpr size_t kMeasuredOutliers[] = {350, 364, 362, 358, 358, 360};
+constexpr double kMeasuredTolerance = 0.05;
+
+TEST(DoorData, ReproducesTheReferenceErrorTable) {
   const auto day8 = ReadStates("day8.txt"), day9 = ReadStates("day9.txt");
-  const double expected8[] = {35.8, 11.6, 3.2}, expected9[] = {26.7, 10.6, 4.7};
   UniformOptions ref;
   ref.first_bin = 1;
   ref.last_bin = 99;
@@ -57,16 +75,24 @@ TEST(DoorData, ReproducesTheReferenceErrorTableWithBins1To99) {
   UniformModel full = UniformModel::Fit(0.0, 1.0, Week(), UniformOptions{});
   std::printf("order | bins 1..99: day8 day9 | whole range: day8 day9 | outliers (1..99 / whole)\n");
   for (int64_t order = 0; order <= 5; ++order) {
+    SCOPED_TRACE("order " + std::to_string(order));
     reference.Update(order);
     full.Update(order);
     const double e8 = ErrorPercent(reference, day8, 604800.0), e9 = ErrorPercent(reference, day9, 691200.0);
     const double f8 = ErrorPercent(full, day8, 604800.0), f9 = ErrorPercent(full, day9, 691200.0);
-    std::printf("%5lld | %5.1f %% %5.1f %% | %5.1f %% %5.1f %% | %zu / %zu\n", static_cast<long long>(order), e8,
-                e9, f8, f9, reference.outliers().size(), full.outliers().size());
-    if (order <= 2) {
-      EXPECT_NEAR(e8, expected8[order], 1.0) << "order " << order;
-      EXPECT_NEAR(e9, expected9[order], 1.0) << "order " << order;
+    std::printf("%5lld | %7.3f %% %7.3f %% | %7.3f %% %7.3f %% | %zu / %zu\n", static_cast<long long>(order),
+                e8, e9, f8, f9, reference.outliers().size(), full.outliers().size());
+    const size_t k = static_cast<size_t>(order);
+    if (k < std::size(kReference)) {
+      EXPECT_NEAR(e8, kReference[k].day8, 1.0);
+      EXPECT_NEAR(e9, kReference[k].day9, 1.0);
     }
+    EXPECT_NEAR(e8, kMeasured[k].day8, kMeasuredTolerance);
+    EXPECT_NEAR(e9, kMeasured[k].day9, kMeasuredTolerance);
+    EXPECT_NEAR(f8, kMeasured[k].day8, kMeasuredTolerance);
+    EXPECT_NEAR(f9, kMeasured[k].day9, kMeasuredTolerance);
+    EXPECT_NEAR(static_cast<double>(reference.outliers().size()), static_cast<double>(kMeasuredOutliers[k]), 5.0);
+    EXPECT_NEAR(static_cast<double>(full.outliers().size()), static_cast<double>(kMeasuredOutliers[k]), 5.0);
   }
 }
 
@@ -104,7 +130,12 @@ TEST(DoorData, AddingDay8ThenUpdatingKeepsEverySample) {
     ASSERT_EQ(loaded.RetrieveSample(static_cast<int64_t>(i)), all[i]) << i;
     ASSERT_EQ(m.RetrieveSample(static_cast<int64_t>(i)), all[i]) << i;
   }
-  std::printf("trained on week + day 8 (order 2): day 9 error %.1f %%\n", ErrorPercent(m, day9, 691200.0));
+  // Measured: 11.641 % (order 2, against 4.693 % from the week alone);
+  // stored with the same tolerance as the table.
+  const double e9 = ErrorPercent(m, day9, 691200.0);
+  std::printf("trained on week + day 8 (order %lld): day 9 error %.3f %%\n", static_cast<long long>(m.order()), e9);
+  EXPECT_EQ(m.order(), 2);
+  EXPECT_NEAR(e9, 11.641, kMeasuredTolerance);
 }
 
 }  // namespace

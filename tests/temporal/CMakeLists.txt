@@ -5,5 +5,5 @@ evermap_add_test(temporal
     test_real_data.cpp
     test_registration.cpp
     test_spectral_octree.cpp
-  DEPS evermap::temporal evermap::sim evermap::test_support mrpt::obs opencv_core opencv_imgcodecs
+  DEPS evermap::temporal evermap::io evermap::sim evermap::eval evermap::test_support evermap::test_synthetic_place mrpt::obs opencv_core opencv_imgcodecs
   LABELS temporal)

@@ -3,19 +3,17 @@
 // ground-truth place labels are read here (evaluation) only.
 #include <gtest/gtest.h>
 
-#include <mrpt/obs/CObservation.h>
-#include <mrpt/obs/CObservationComment.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <map>
 
 #include "evermap/core/ini.h"
-#include "evermap/sim/recorder.h"
+#include "evermap/eval/place_labels.h"
+#include "evermap/sim/sim_source.h"
 #include "evermap/sim/world.h"
 #include "evermap/temporal/localisation.h"
 #include "evermap/temporal/map_builder.h"
-#include "evermap/temporal/rawlog_frames.h"
+#include "evermap/temporal/range_frames.h"
 #include "test_files.h"
 
 namespace evermap::temporal {
@@ -24,22 +22,6 @@ namespace {
 struct LabelledFrame {
   RangeFrame frame;
   std::string place;  // ground truth (evaluation only)
-};
-
-class FrameSink : public sim::ObservationSink {
- public:
-  void Add(const mrpt::obs::CObservation& obs) override {
-    if (const auto* c = dynamic_cast<const mrpt::obs::CObservationComment*>(&obs)) {
-      if (c->sensorLabel == "GROUND_TRUTH_PLACE") place_ = c->text;
-      return;
-    }
-    if (auto f = adapter_.Add(obs)) frames.push_back({std::move(*f), place_});
-  }
-  std::vector<LabelledFrame> frames;
-
- private:
-  ObservationAdapter adapter_;
-  std::string place_;
 };
 
 std::vector<LabelledFrame> RecordPatrol(const std::string& start, int days, uint64_t seed, int period_min) {
@@ -55,9 +37,15 @@ std::vector<LabelledFrame> RecordPatrol(const std::string& start, int days, uint
   request.scenario = sim::Scenario::kPatrol;
   request.start = ParseIsoUtc(start);
   request.days = days;
-  FrameSink sink;
-  sim::Record(world, rig, o, request, sink);
-  return std::move(sink.frames);
+  sim::SimulatorSource source(world, rig, o, request);
+  std::vector<LabelledFrame> frames;
+  eval::PlaceLabels places;
+  source.Run(
+      [&](const io::SourceItem& item) {
+        if (auto f = RangeFrameOf(*item.observation, item.odometry)) frames.push_back({std::move(*f), places.current()});
+      },
+      places.Visitor());
+  return frames;
 }
 
 class PatrolLocalisation : public ::testing::Test {

@@ -1,18 +1,12 @@
 // Real sensor data from mrpt-common: a Kinect frame and the Telecom Faculty
-// laser loop; exports round-trip through liboctomap.
+// laser loop (the exports of a place map: tests/export/test_temporal_export.cpp).
 #include <gtest/gtest.h>
 
-#include <octomap/OcTree.h>
-
-#include <filesystem>
-#include <fstream>
-#include <opencv2/imgcodecs.hpp>
-#include <sstream>
-
 #include "evermap/core/error.h"
-#include "evermap/temporal/exports.h"
 #include "evermap/temporal/map_builder.h"
-#include "evermap/temporal/rawlog_frames.h"
+#include "evermap/temporal/place_measures.h"
+#include "evermap/io/rawlog_source.h"
+#include "evermap/temporal/range_frames.h"
 #include "test_files.h"
 
 namespace evermap::temporal {
@@ -25,7 +19,8 @@ PlaceMap KinectMap(double resolution_m) {
   o.resolution_m = resolution_m;
   o.max_range_m = 6.0;
   PlaceMapBuilder b({"kinect", {}}, o);
-  uint64_t n = ReadRangeFrames((kMrptDatasets / "tests_rgbd.rawlog").string(), {}, [&](const RangeFrame& f) {
+  io::RawlogSource source((kMrptDatasets / "tests_rgbd.rawlog").string());
+  uint64_t n = ReadRangeFrames(source, {}, [&](const RangeFrame& f) {
     const Cloud pts = f.PointsOnRobot();
     b.Insert(f.stamp, f.sensor_on_robot.translation().cast<float>(), pts);
   });
@@ -54,52 +49,16 @@ TEST(RealData, KinectFrameGivesPlausibleCounts) {
   }
 }
 
-TEST(RealData, BtExportRoundTripsThroughLibOctomap) {
-  const PlaceMap m = KinectMap(0.05);
-  const std::vector<float> p = m.PredictAll(0.0, 0);
-  const evermap::testing::TempDir dir;
-  const std::string path = (dir / "kinect.bt").string();
-  const CellCounts written = WriteOctomapBt(m, p, path);
-  octomap::OcTree back(0.1);
-  ASSERT_TRUE(back.readBinary(path));
-  EXPECT_DOUBLE_EQ(back.getResolution(), 0.05);
-  uint64_t checked = 0, occupied = 0;
-  for (auto it = m.tree().begin_leafs(), end = m.tree().end_leafs(); it != end; ++it) {
-    const octomap::OcTreeNode* node = back.search(it.getKey());
-    ASSERT_NE(node, nullptr);
-    const bool occ = back.isNodeOccupied(node);
-    ASSERT_EQ(occ, p[it->cell()] >= 0.5f);
-    occupied += occ;
-    ++checked;
-  }
-  EXPECT_EQ(checked, m.cell_count());
-  EXPECT_EQ(occupied, written.occupied);
-}
-
-TEST(RealData, PngSliceDynamicsAndSceneAreWritten) {
-  const PlaceMap m = KinectMap(0.05);
-  const std::vector<float> p = m.PredictAll(0.0, 0);
-  const evermap::testing::TempDir dir;
-  WritePngSlice(m, p, 0.0, (dir / "slice.png").string());
-  WriteDynamicsPng(m, (dir / "dyn.png").string());
-  Write3DScene(m, p, (dir / "k.3Dscene").string());
-  const cv::Mat slice = cv::imread((dir / "slice.png").string());
-  ASSERT_FALSE(slice.empty());
-  EXPECT_GE(std::max(slice.cols, slice.rows), 400);
-  EXPECT_FALSE(cv::imread((dir / "dyn.png").string()).empty());
-  EXPECT_GT(std::filesystem::file_size(dir / "k.3Dscene"), 1000u);
-}
-
 TEST(RealData, TelecomLaserLoopGivesPlausibleCounts) {
   OctreeOptions o;
   o.resolution_m = 0.2;
   o.max_range_m = 10.0;
   PlaceMapBuilder b({"telecom", {}}, o);
-  RawlogFrameOptions ro;
-  ro.max_entries = 120;  // the first 60 action / sensory-frame pairs
+  // The first 60 action / sensory-frame pairs.
+  io::RawlogSource source((kMrptDatasets / "2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog").string(), {},
+                          120);
   int frames = 0;
-  ReadRangeFrames((kMrptDatasets / "2006-01ENE-21-SENA_Telecom Faculty_one_loop_only.rawlog").string(), ro,
-                  [&](const RangeFrame& f) {
+  ReadRangeFrames(source, {}, [&](const RangeFrame& f) {
                     if (!f.odometry) return;  // before the first odometry increment
                     const Pose2D pose = *f.odometry;
                     const Cloud pts = TransformCloud(f.PointsOnRobot(), pose);
@@ -125,7 +84,8 @@ TEST(RealData, TruncatedRawlogIsADataError) {
   const auto bytes = evermap::testing::ReadBytes(kMrptDatasets / "tests_rgbd.rawlog");
   std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + static_cast<long>(bytes.size() / 2));
   evermap::testing::WriteBytes(dir / "cut.rawlog", cut);
-  EXPECT_THROW(ReadRangeFrames((dir / "cut.rawlog").string(), {}, [](const RangeFrame&) {}), DataError);
+  io::RawlogSource source((dir / "cut.rawlog").string());
+  EXPECT_THROW(ReadRangeFrames(source, {}, [](const RangeFrame&) {}), DataError);
 }
 
 }  // namespace

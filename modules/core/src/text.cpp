@@ -1,5 +1,9 @@
 #include "evermap/core/text.h"
 
+#include <algorithm>
+#include <array>
+#include <charconv>
+
 namespace evermap {
 
 std::string Printable(std::string_view text) {
@@ -17,6 +21,14 @@ std::string Printable(std::string_view text) {
     }
   }
   return out;
+}
+
+std::string FormatFixed(double value, int decimals) {
+  // 309 integer digits at most for a finite double, a sign, a point, 17 decimals.
+  std::array<char, 340> buf;
+  const auto r =
+      std::to_chars(buf.data(), buf.data() + buf.size(), value, std::chars_format::fixed, std::clamp(decimals, 0, 17));
+  return std::string(buf.data(), r.ptr);
 }
 
 }  // namespace evermap

@@ -11,6 +11,7 @@
 #include "entry_decoder.h"
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
 #include "sandbox.h"
 
@@ -69,21 +70,23 @@ ScanOutcome FromAbnormalExit(const std::string& path, const SandboxExit& exit,
 
 }  // namespace
 
+namespace {
+const config::OptionTable<RawlogScanOptions>& ScanTable() {
+  using O = RawlogScanOptions;
+  static const config::OptionTable<O> table = {
+      config::Integer("decoder_memory_mb", &O::decoder_memory_mb, config::Range::Between(64, 1 << 20)),
+      config::Number("stall_timeout_s", &O::stall_timeout_s, config::Range::Between(1, 86400)),
+  };
+  return table;
+}
+}  // namespace
+
 RawlogScanOptions RawlogScanOptions::FromConfig(const config::IniSection& s) {
-  RawlogScanOptions o;
-  o.decoder_memory_mb = static_cast<uint64_t>(
-      s.GetInt("decoder_memory_mb", static_cast<int64_t>(o.decoder_memory_mb),
-               config::Range::Between(64, 1 << 20)));
-  o.stall_timeout_s = s.GetDouble("stall_timeout_s", o.stall_timeout_s,
-                                  config::Range::Between(1, 86400));
-  return o;
+  return config::ReadOptions(s, ScanTable());
 }
 
 std::optional<std::string> RawlogScanOptions::Validate() const {
-  config::Validator v;
-  v.Check(decoder_memory_mb >= 64, "decoder_memory_mb", decoder_memory_mb, "must be >= 64");
-  v.Check(stall_timeout_s > 0, "stall_timeout_s", stall_timeout_s, "must be > 0");
-  return v.Error();
+  return config::ValidateOptions(*this, ScanTable()).Error();
 }
 
 ScanOutcome ScanRawlog(const std::string& path, const RawlogScanOptions& options,

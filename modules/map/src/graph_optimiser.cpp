@@ -15,6 +15,7 @@
 
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
 #include "evermap/map/graph_file.h"
 
@@ -124,36 +125,33 @@ std::string GraphLossName(GraphLoss loss) {
   return "?";
 }
 
+namespace {
+const config::OptionTable<GraphOptimiserOptions>& OptimiserTable() {
+  using O = GraphOptimiserOptions;
+  using config::Range;
+  static const config::OptionTable<O> table = {
+      config::Choice("loss", &O::loss,
+                     {{"none", GraphLoss::kNone},
+                      {"huber", GraphLoss::kHuber},
+                      {"cauchy", GraphLoss::kCauchy}}),
+      config::Number("loss_scale", &O::loss_scale, Range::Positive()),
+      config::Flag("robust_odometry", &O::robust_odometry),
+      config::Integer("max_iterations", &O::max_iterations, Range::Closed(1, 10000)),
+      config::Number("function_tolerance", &O::function_tolerance, Range::Open(0, 1)),
+      config::Number("gradient_tolerance", &O::gradient_tolerance, Range::Open(0, 1)),
+      config::Number("parameter_tolerance", &O::parameter_tolerance, Range::Open(0, 1)),
+      config::Integer("num_threads", &O::num_threads, Range::Closed(1, 64)),
+  };
+  return table;
+}
+}  // namespace
+
 GraphOptimiserOptions GraphOptimiserOptions::FromConfig(const config::IniSection& section) {
-  GraphOptimiserOptions o;
-  const std::string loss = section.GetChoice("loss", {"none", "huber", "cauchy"}, GraphLossName(o.loss));
-  o.loss = loss == "none" ? GraphLoss::kNone : loss == "huber" ? GraphLoss::kHuber : GraphLoss::kCauchy;
-  o.loss_scale = section.GetDouble("loss_scale", o.loss_scale, config::Range::Positive());
-  o.robust_odometry = section.GetBool("robust_odometry", o.robust_odometry);
-  o.max_iterations = static_cast<int>(
-      section.GetInt("max_iterations", o.max_iterations, config::Range::Closed(1, 10000)));
-  o.function_tolerance =
-      section.GetDouble("function_tolerance", o.function_tolerance, config::Range::Open(0, 1));
-  o.gradient_tolerance =
-      section.GetDouble("gradient_tolerance", o.gradient_tolerance, config::Range::Open(0, 1));
-  o.parameter_tolerance =
-      section.GetDouble("parameter_tolerance", o.parameter_tolerance, config::Range::Open(0, 1));
-  o.num_threads =
-      static_cast<int>(section.GetInt("num_threads", o.num_threads, config::Range::Closed(1, 64)));
-  return o;
+  return config::ReadOptions(section, OptimiserTable());
 }
 
 std::optional<std::string> GraphOptimiserOptions::Validate() const {
-  return config::Validator()
-      .Check(loss == GraphLoss::kNone || loss == GraphLoss::kHuber || loss == GraphLoss::kCauchy,
-             "loss", static_cast<int>(loss), "must be none, huber or cauchy")
-      .CheckRange("loss_scale", loss_scale, config::Range::Positive())
-      .CheckRange("max_iterations", max_iterations, config::Range::Closed(1, 10000))
-      .CheckRange("function_tolerance", function_tolerance, config::Range::Open(0, 1))
-      .CheckRange("gradient_tolerance", gradient_tolerance, config::Range::Open(0, 1))
-      .CheckRange("parameter_tolerance", parameter_tolerance, config::Range::Open(0, 1))
-      .CheckRange("num_threads", num_threads, config::Range::Closed(1, 64))
-      .Error();
+  return config::ValidateOptions(*this, OptimiserTable()).Error();
 }
 
 GraphOptimiserSummary OptimisePoseGraph(PoseGraph& graph, const GraphOptimiserOptions& options) {

@@ -4,61 +4,153 @@
 #include <numbers>
 
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
+#include "evermap/core/options_file.h"
 
 namespace evermap::sim {
 
 using config::Range;
 
 namespace {
+
+using config::Angle;
+using config::Flag;
+using config::Integer;
+using config::Number;
+using config::OptionTable;
+using config::Scaled;
+using config::Text;
+
+// deg/s and deg/sqrt(x) keys: not angle keys (those end in _deg), so scaled.
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+config::Validator& CheckLabel(config::Validator& v, const std::string& label) {
+  return v.Check(!label.empty(), "label", label, "must not be empty");
 }
 
+const OptionTable<RobotOptions>& RobotTable() {
+  using O = RobotOptions;
+  static const OptionTable<O> table = {
+      Number("radius_m", &O::radius_m, Range::OpenClosed(0, 2)),
+      Number("height_m", &O::height_m, Range::OpenClosed(0, 3)),
+      Number("max_speed_mps", &O::max_speed_mps, Range::OpenClosed(0, 5)),
+      Scaled("max_turn_rate_deg_s", "max_turn_rate_rad_s", &O::max_turn_rate_rad_s,
+             Range::OpenClosed(0, 720), kDeg),
+      Number("accel_time_constant_s", &O::accel_time_constant_s, Range::Closed(0, 10)),
+      Number("step_s", &O::step_s, Range::Closed(0.001, 0.5)),
+  };
+  return table;
+}
+
+const OptionTable<OdometryNoiseOptions>& OdometryNoiseTable() {
+  using O = OdometryNoiseOptions;
+  static const OptionTable<O> table = {
+      Number("trans_std_per_sqrt_m", &O::trans_std_per_sqrt_m, Range::Closed(0, 1)),
+      Number("trans_std_per_sqrt_rad", &O::trans_std_per_sqrt_rad, Range::Closed(0, 1)),
+      Scaled("rot_std_deg_per_sqrt_m", "rot_std_per_sqrt_m", &O::rot_std_per_sqrt_m,
+             Range::Closed(0, 45), kDeg),
+      Scaled("rot_std_deg_per_sqrt_rad", "rot_std_per_sqrt_rad", &O::rot_std_per_sqrt_rad,
+             Range::Closed(0, 45), kDeg),
+      Text("label", &O::label),
+  };
+  return table;
+}
+
+const OptionTable<PanoramaOptions>& PanoramaTable() {
+  using O = PanoramaOptions;
+  static const OptionTable<O> table = {
+      Integer("width", &O::width, Range::Closed(16, 16384)),
+      Integer("height", &O::height, Range::Closed(8, 8192)),
+      Angle("elevation_min_deg", &O::elevation_min_rad, Range::Closed(-90, 90)),
+      Angle("elevation_max_deg", &O::elevation_max_rad, Range::Closed(-90, 90)),
+      Number("mount_height_m", &O::mount_height_m, Range::Closed(0.05, 2.5)),
+      Integer("jpeg_quality", &O::jpeg_quality, Range::Closed(1, 100)),
+      Text("label", &O::label),
+  };
+  return table;
+}
+
+// The RGB-D camera spans three keys, so it is one Custom entry.
+const Range kRgbdPixels = Range::Closed(8, 4096);
+
+void ReadRgbdCamera(const config::IniSection& s, RgbdOptions& o) {
+  const int width = static_cast<int>(s.GetInt("width", o.camera.width, kRgbdPixels));
+  const int height = static_cast<int>(s.GetInt("height", o.camera.height, kRgbdPixels));
+  const double hfov = s.Has("hfov_deg") ? s.GetAngleDeg("hfov_deg", Range::Open(1, 170))
+                                        : kDefaultRgbdHfovRad;
+  o.camera = PinholeFromHfov(width, height, hfov);
+}
+
+void CheckRgbdCamera(const RgbdOptions& o, config::Validator& v) {
+  v.CheckRange("width", o.camera.width, kRgbdPixels)
+      .CheckRange("height", o.camera.height, kRgbdPixels)
+      .CheckRange("fx", o.camera.fx, Range::Positive())
+      .CheckRange("fy", o.camera.fy, Range::Positive());
+}
+
+const OptionTable<RgbdOptions>& RgbdTable() {
+  using O = RgbdOptions;
+  static const OptionTable<O> table = {
+      config::Custom<O>("width, height, hfov_deg", ReadRgbdCamera, CheckRgbdCamera),
+      Number("mount_x_m", &O::mount_x_m, Range::Closed(-1, 1)),
+      Number("mount_height_m", &O::mount_height_m, Range::Closed(0.05, 2.5)),
+      Number("max_range_m", &O::max_range_m, Range::OpenClosed(0, 60)),
+      Number("depth_noise_per_m2", &O::depth_noise_per_m2, Range::Closed(0, 0.1)),
+      Flag("store_points", &O::store_points),
+      Integer("points_decimation", &O::points_decimation, Range::Closed(1, 64)),
+      Text("label", &O::label),
+  };
+  return table;
+}
+
+const OptionTable<SonarOptions>& SonarTable() {
+  using O = SonarOptions;
+  static const OptionTable<O> table = {
+      Number("max_range_m", &O::max_range_m, Range::OpenClosed(0, 20)),
+      Angle("cone_deg", &O::cone_rad, Range::Closed(0, 90)),
+      Number("noise_std_m", &O::noise_std_m, Range::Closed(0, 1)),
+      Number("noise_std_fraction", &O::noise_std_fraction, Range::Closed(0, 0.5)),
+      Number("ring_radius_m", &O::ring_radius_m, Range::Closed(0, 1)),
+      Number("mount_height_m", &O::mount_height_m, Range::Closed(0.01, 2.5)),
+      Integer("cone_rays", &O::cone_rays, Range::Closed(1, 15)),
+      Text("label", &O::label),
+  };
+  return table;
+}
+
+const OptionTable<LaserOptions>& LaserTable() {
+  using O = LaserOptions;
+  static const OptionTable<O> table = {
+      Flag("enabled", &O::enabled),
+      Integer("rays", &O::rays, Range::Closed(2, 10000)),
+      Angle("fov_deg", &O::fov_rad, Range::OpenClosed(0, 360)),
+      Number("max_range_m", &O::max_range_m, Range::OpenClosed(0, 200)),
+      Number("noise_std_m", &O::noise_std_m, Range::Closed(0, 1)),
+      Number("mount_x_m", &O::mount_x_m, Range::Closed(-1, 1)),
+      Number("mount_height_m", &O::mount_height_m, Range::Closed(0.01, 2.5)),
+      Text("label", &O::label),
+  };
+  return table;
+}
+
+}  // namespace
+
 RobotOptions RobotOptions::FromConfig(const config::IniSection& s) {
-  RobotOptions o;
-  o.radius_m = s.GetDouble("radius_m", o.radius_m, Range::OpenClosed(0, 2));
-  o.height_m = s.GetDouble("height_m", o.height_m, Range::OpenClosed(0, 3));
-  o.max_speed_mps = s.GetDouble("max_speed_mps", o.max_speed_mps, Range::OpenClosed(0, 5));
-  // deg/s: not an angle key (those end in _deg), so converted here.
-  o.max_turn_rate_rad_s = kDeg * s.GetDouble("max_turn_rate_deg_s", o.max_turn_rate_rad_s / kDeg, Range::OpenClosed(0, 720));
-  o.accel_time_constant_s =
-      s.GetDouble("accel_time_constant_s", o.accel_time_constant_s, Range::Closed(0, 10));
-  o.step_s = s.GetDouble("step_s", o.step_s, Range::Closed(0.001, 0.5));
-  return o;
+  return config::ReadOptions(s, RobotTable());
 }
 
 std::optional<std::string> RobotOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("radius_m", radius_m, Range::OpenClosed(0, 2))
-      .CheckRange("height_m", height_m, Range::OpenClosed(0, 3))
-      .CheckRange("max_speed_mps", max_speed_mps, Range::OpenClosed(0, 5))
-      .CheckRange("max_turn_rate_rad_s", max_turn_rate_rad_s, Range::OpenClosed(0, 4 * std::numbers::pi))
-      .CheckRange("accel_time_constant_s", accel_time_constant_s, Range::Closed(0, 10))
-      .CheckRange("step_s", step_s, Range::Closed(0.001, 0.5))
-      .Error();
+  return config::ValidateOptions(*this, RobotTable()).Error();
 }
 
 OdometryNoiseOptions OdometryNoiseOptions::FromConfig(const config::IniSection& s) {
-  OdometryNoiseOptions o;
-  o.trans_std_per_sqrt_m = s.GetDouble("trans_std_per_sqrt_m", o.trans_std_per_sqrt_m, Range::Closed(0, 1));
-  o.trans_std_per_sqrt_rad =
-      s.GetDouble("trans_std_per_sqrt_rad", o.trans_std_per_sqrt_rad, Range::Closed(0, 1));
-  o.rot_std_per_sqrt_m =
-      kDeg * s.GetDouble("rot_std_deg_per_sqrt_m", o.rot_std_per_sqrt_m / kDeg, Range::Closed(0, 45));
-  o.rot_std_per_sqrt_rad =
-      kDeg * s.GetDouble("rot_std_deg_per_sqrt_rad", o.rot_std_per_sqrt_rad / kDeg, Range::Closed(0, 45));
-  o.label = s.GetString("label", o.label);
-  return o;
+  return config::ReadOptions(s, OdometryNoiseTable());
 }
 
 std::optional<std::string> OdometryNoiseOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("trans_std_per_sqrt_m", trans_std_per_sqrt_m, Range::Closed(0, 1))
-      .CheckRange("trans_std_per_sqrt_rad", trans_std_per_sqrt_rad, Range::Closed(0, 1))
-      .CheckRange("rot_std_per_sqrt_m", rot_std_per_sqrt_m, Range::Closed(0, 45 * kDeg))
-      .CheckRange("rot_std_per_sqrt_rad", rot_std_per_sqrt_rad, Range::Closed(0, 45 * kDeg))
-      .Check(!label.empty(), "label", label, "must not be empty")
-      .Error();
+  auto v = config::ValidateOptions(*this, OdometryNoiseTable());
+  return CheckLabel(v, label).Error();
 }
 
 vision::EquirectCamera PanoramaOptions::Camera() const {
@@ -66,27 +158,14 @@ vision::EquirectCamera PanoramaOptions::Camera() const {
 }
 
 PanoramaOptions PanoramaOptions::FromConfig(const config::IniSection& s) {
-  PanoramaOptions o;
-  o.width = static_cast<int>(s.GetInt("width", o.width, Range::Closed(16, 16384)));
-  o.height = static_cast<int>(s.GetInt("height", o.height, Range::Closed(8, 8192)));
-  o.elevation_min_rad = s.GetAngleDeg("elevation_min_deg", -30.0, Range::Closed(-90, 90));
-  o.elevation_max_rad = s.GetAngleDeg("elevation_max_deg", 45.0, Range::Closed(-90, 90));
-  o.mount_height_m = s.GetDouble("mount_height_m", o.mount_height_m, Range::Closed(0.05, 2.5));
-  o.jpeg_quality = static_cast<int>(s.GetInt("jpeg_quality", o.jpeg_quality, Range::Closed(1, 100)));
-  o.label = s.GetString("label", o.label);
-  return o;
+  return config::ReadOptions(s, PanoramaTable());
 }
 
 std::optional<std::string> PanoramaOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("width", width, Range::Closed(16, 16384))
-      .CheckRange("height", height, Range::Closed(8, 8192))
-      .Check(elevation_min_rad < elevation_max_rad, "elevation_min_rad", elevation_min_rad,
-             "must be < elevation_max_rad")
-      .CheckRange("mount_height_m", mount_height_m, Range::Closed(0.05, 2.5))
-      .CheckRange("jpeg_quality", jpeg_quality, Range::Closed(1, 100))
-      .Check(!label.empty(), "label", label, "must not be empty")
-      .Error();
+  auto v = config::ValidateOptions(*this, PanoramaTable());
+  v.Check(elevation_min_rad < elevation_max_rad, "elevation_min_rad", elevation_min_rad,
+          "must be < elevation_max_rad");
+  return CheckLabel(v, label).Error();
 }
 
 PinholeCamera PinholeFromHfov(int width, int height, double hfov_rad) {
@@ -100,91 +179,41 @@ PinholeCamera PinholeFromHfov(int width, int height, double hfov_rad) {
 }
 
 RgbdOptions RgbdOptions::FromConfig(const config::IniSection& s) {
-  RgbdOptions o;
-  const int width = static_cast<int>(s.GetInt("width", o.camera.width, Range::Closed(8, 4096)));
-  const int height = static_cast<int>(s.GetInt("height", o.camera.height, Range::Closed(8, 4096)));
-  const double hfov = s.GetAngleDeg("hfov_deg", 58.0, Range::Open(1, 170));
-  o.camera = PinholeFromHfov(width, height, hfov);
-  o.mount_x_m = s.GetDouble("mount_x_m", o.mount_x_m, Range::Closed(-1, 1));
-  o.mount_height_m = s.GetDouble("mount_height_m", o.mount_height_m, Range::Closed(0.05, 2.5));
-  o.max_range_m = s.GetDouble("max_range_m", o.max_range_m, Range::OpenClosed(0, 60));
-  o.depth_noise_per_m2 = s.GetDouble("depth_noise_per_m2", o.depth_noise_per_m2, Range::Closed(0, 0.1));
-  o.store_points = s.GetBool("store_points", o.store_points);
-  o.points_decimation =
-      static_cast<int>(s.GetInt("points_decimation", o.points_decimation, Range::Closed(1, 64)));
-  o.label = s.GetString("label", o.label);
-  return o;
+  return config::ReadOptions(s, RgbdTable());
 }
 
 std::optional<std::string> RgbdOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("width", camera.width, Range::Closed(8, 4096))
-      .CheckRange("height", camera.height, Range::Closed(8, 4096))
-      .CheckRange("fx", camera.fx, Range::Positive())
-      .CheckRange("fy", camera.fy, Range::Positive())
-      .CheckRange("max_range_m", max_range_m, Range::OpenClosed(0, 60))
-      .CheckRange("depth_noise_per_m2", depth_noise_per_m2, Range::Closed(0, 0.1))
-      .CheckRange("points_decimation", points_decimation, Range::Closed(1, 64))
-      .Check(!label.empty(), "label", label, "must not be empty")
-      .Error();
+  auto v = config::ValidateOptions(*this, RgbdTable());
+  return CheckLabel(v, label).Error();
 }
 
 SonarOptions SonarOptions::FromConfig(const config::IniSection& s) {
-  SonarOptions o;
-  o.max_range_m = s.GetDouble("max_range_m", o.max_range_m, Range::OpenClosed(0, 20));
-  o.cone_rad = s.GetAngleDeg("cone_deg", 30.0, Range::Closed(0, 90));
-  o.noise_std_m = s.GetDouble("noise_std_m", o.noise_std_m, Range::Closed(0, 1));
-  o.noise_std_fraction = s.GetDouble("noise_std_fraction", o.noise_std_fraction, Range::Closed(0, 0.5));
-  o.ring_radius_m = s.GetDouble("ring_radius_m", o.ring_radius_m, Range::Closed(0, 1));
-  o.mount_height_m = s.GetDouble("mount_height_m", o.mount_height_m, Range::Closed(0.01, 2.5));
-  o.cone_rays = static_cast<int>(s.GetInt("cone_rays", o.cone_rays, Range::Closed(1, 15)));
-  o.label = s.GetString("label", o.label);
-  return o;
+  return config::ReadOptions(s, SonarTable());
 }
 
 std::optional<std::string> SonarOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("max_range_m", max_range_m, Range::OpenClosed(0, 20))
-      .CheckRange("cone_rad", cone_rad, Range::Closed(0, std::numbers::pi / 2))
-      .CheckRange("noise_std_m", noise_std_m, Range::Closed(0, 1))
-      .CheckRange("cone_rays", cone_rays, Range::Closed(1, 15))
-      .Check(!label.empty(), "label", label, "must not be empty")
-      .Error();
+  auto v = config::ValidateOptions(*this, SonarTable());
+  return CheckLabel(v, label).Error();
 }
 
 LaserOptions LaserOptions::FromConfig(const config::IniSection& s) {
-  LaserOptions o;
-  o.enabled = s.GetBool("enabled", o.enabled);
-  o.rays = static_cast<int>(s.GetInt("rays", o.rays, Range::Closed(2, 10000)));
-  o.fov_rad = s.GetAngleDeg("fov_deg", 180.0, Range::OpenClosed(0, 360));
-  o.max_range_m = s.GetDouble("max_range_m", o.max_range_m, Range::OpenClosed(0, 200));
-  o.noise_std_m = s.GetDouble("noise_std_m", o.noise_std_m, Range::Closed(0, 1));
-  o.mount_x_m = s.GetDouble("mount_x_m", o.mount_x_m, Range::Closed(-1, 1));
-  o.mount_height_m = s.GetDouble("mount_height_m", o.mount_height_m, Range::Closed(0.01, 2.5));
-  o.label = s.GetString("label", o.label);
-  return o;
+  return config::ReadOptions(s, LaserTable());
 }
 
 std::optional<std::string> LaserOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("rays", rays, Range::Closed(2, 10000))
-      .CheckRange("fov_rad", fov_rad, Range::OpenClosed(0, 2 * std::numbers::pi))
-      .CheckRange("max_range_m", max_range_m, Range::OpenClosed(0, 200))
-      .Check(!label.empty(), "label", label, "must not be empty")
-      .Error();
+  auto v = config::ValidateOptions(*this, LaserTable());
+  return CheckLabel(v, label).Error();
 }
 
 RigOptions RigOptions::FromIni(const config::IniFile& ini) {
   RigOptions o;
-  auto load = [&ini]<class T>(const char* name, T& out) {
-    if (auto s = ini.OptionalSection(name)) out = config::LoadOptions<T>(*s);
-  };
-  load("sim_robot", o.robot);
-  load("sim_odometry", o.odometry);
-  load("sim_panorama", o.panorama);
-  load("sim_rgbd", o.rgbd);
-  load("sim_sonar", o.sonar);
-  load("sim_laser", o.laser);
+  config::OptionsFile(ini)
+      .Read("sim_robot", o.robot)
+      .Read("sim_odometry", o.odometry)
+      .Read("sim_panorama", o.panorama)
+      .Read("sim_rgbd", o.rgbd)
+      .Read("sim_sonar", o.sonar)
+      .Read("sim_laser", o.laser);
   return o;
 }
 

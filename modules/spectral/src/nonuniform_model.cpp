@@ -9,6 +9,7 @@
 
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
 
 namespace evermap::spectral {
@@ -135,36 +136,30 @@ std::string Num(double v) { return config::FormatNumber(v); }
 
 }  // namespace
 
+namespace {
+const config::OptionTable<NonUniformOptions>& NonUniformTable() {
+  using O = NonUniformOptions;
+  using config::Range;
+  static const config::OptionTable<O> table = {
+      config::Number("base_period_s", &O::base_period_s, Range::Positive()),
+      config::Integer("harmonics", &O::harmonics, Range::Closed(0, kMaxHarmonics)),
+      config::Numbers("extra_periods_s", &O::extra_periods_s, Range::Positive()),
+      config::Integer("order", &O::order, Range::Closed(0, kMaxOrder)),
+      config::Number("min_span_periods", &O::min_span_periods, Range::Closed(0, 1e6)),
+  };
+  return table;
+}
+}  // namespace
+
 NonUniformOptions NonUniformOptions::FromConfig(const config::IniSection& section) {
-  NonUniformOptions o;
-  o.base_period_s = section.GetDouble("base_period_s", o.base_period_s, config::Range::Positive());
-  o.harmonics = static_cast<int>(
-      section.GetInt("harmonics", o.harmonics, config::Range::Closed(0, kMaxHarmonics)));
-  o.extra_periods_s =
-      section.GetDoubleList("extra_periods_s", o.extra_periods_s, config::Range::Positive());
-  o.order = static_cast<int>(section.GetInt("order", o.order, config::Range::Closed(0, kMaxOrder)));
-  o.min_span_periods =
-      section.GetDouble("min_span_periods", o.min_span_periods, config::Range::Closed(0, 1e6));
-  return o;
+  return config::ReadOptions(section, NonUniformTable());
 }
 
 std::optional<std::string> NonUniformOptions::Validate() const {
-  config::Validator v;
-  v.Check(std::isfinite(base_period_s) && base_period_s > 0, "base_period_s", base_period_s,
-          "must be a finite number > 0")
-      .Check(harmonics >= 0 && harmonics <= kMaxHarmonics, "harmonics", harmonics,
-             "must be in [0, " + std::to_string(kMaxHarmonics) + "]")
+  return config::ValidateOptions(*this, NonUniformTable())
       .Check(extra_periods_s.size() <= static_cast<size_t>(kMaxExtraPeriods), "extra_periods_s",
              extra_periods_s.size(),
-             "must list at most " + std::to_string(kMaxExtraPeriods) + " periods");
-  for (double p : extra_periods_s) {
-    v.Check(std::isfinite(p) && p > 0, "extra_periods_s", extra_periods_s,
-            "every period must be a finite number > 0");
-  }
-  return v.Check(order >= 0 && order <= kMaxOrder, "order", order,
-                 "must be in [0, " + std::to_string(kMaxOrder) + "]")
-      .Check(std::isfinite(min_span_periods) && min_span_periods >= 0 && min_span_periods <= 1e6,
-             "min_span_periods", min_span_periods, "must be in [0, 1e6]")
+             "must list at most " + std::to_string(kMaxExtraPeriods) + " periods")
       .Error();
 }
 

@@ -22,13 +22,13 @@ SampleErrors EvaluatePredictor(std::span<const TimedSample> samples, const Predi
   return out;
 }
 
-OrderSelection SelectOrder(std::span<const TimedSample> train,
-                           std::span<const TimedSample> heldout, int max_order,
-                           const FitFunction& fit, double tolerance) {
-  if (max_order < 0) throw std::invalid_argument("SelectOrder: max_order < 0");
+OrderSelection SelectOrder(std::span<const TimedSample> train, std::span<const TimedSample> heldout,
+                           std::span<const int> orders, const FitFunction& fit, double tolerance) {
+  if (orders.empty()) throw std::invalid_argument("SelectOrder: no orders");
   if (!(tolerance >= 0.0)) throw std::invalid_argument("SelectOrder: tolerance < 0");
   OrderSelection out;
-  for (int order = 0; order <= max_order; ++order) {
+  for (const int order : orders) {
+    if (order < 0) throw std::invalid_argument("SelectOrder: order " + std::to_string(order) + " < 0");
     const Predictor predict = fit(order);
     if (!predict) {
       throw std::invalid_argument("SelectOrder: fit(" + std::to_string(order) +
@@ -49,6 +49,14 @@ OrderSelection SelectOrder(std::span<const TimedSample> train,
     }
   }
   return out;
+}
+
+OrderSelection SelectOrder(std::span<const TimedSample> train, std::span<const TimedSample> heldout,
+                           int max_order, const FitFunction& fit, double tolerance) {
+  if (max_order < 0) throw std::invalid_argument("SelectOrder: max_order < 0");
+  std::vector<int> orders(static_cast<size_t>(max_order) + 1);
+  for (int o = 0; o <= max_order; ++o) orders[static_cast<size_t>(o)] = o;
+  return SelectOrder(train, heldout, orders, fit, tolerance);
 }
 
 OrderSelection SelectNonUniformOrder(std::span<const TimedSample> train,

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
 #include "fft_plan_cache.h"
 #include "uniform_canonical.h"
@@ -29,25 +30,29 @@ void ForEachRun(std::span<const int64_t> starts, std::span<const uint8_t> values
 
 // ---------------------------------------------------------------- options
 
+namespace {
+const config::OptionTable<UniformOptions>& UniformTable() {
+  using O = UniformOptions;
+  using config::Range;
+  static const config::OptionTable<O> table = {
+      config::Integer("order", &O::order, Range::Closed(0, O::kMaxOrder)),
+      config::Number("min_period_s", &O::min_period_s, Range::NonNegative()),
+      config::Number("max_period_s", &O::max_period_s, Range::NonNegative()),
+      config::Integer("first_bin", &O::first_bin, Range::Closed(0, 1e15)),
+      config::Integer("last_bin", &O::last_bin, Range::Closed(0, 1e15)),
+  };
+  return table;
+}
+}  // namespace
+
 UniformOptions UniformOptions::FromConfig(const config::IniSection& s) {
-  UniformOptions o;
-  o.order = s.GetInt("order", o.order, config::Range::Closed(0, kMaxOrder));
-  o.min_period_s = s.GetDouble("min_period_s", o.min_period_s, config::Range::NonNegative());
-  o.max_period_s = s.GetDouble("max_period_s", o.max_period_s, config::Range::NonNegative());
-  o.first_bin = s.GetInt("first_bin", o.first_bin, config::Range::Closed(0, 1e15));
-  o.last_bin = s.GetInt("last_bin", o.last_bin, config::Range::Closed(0, 1e15));
-  return o;
+  return config::ReadOptions(s, UniformTable());
 }
 
 std::optional<std::string> UniformOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("order", static_cast<double>(order), config::Range::Closed(0, kMaxOrder))
-      .CheckRange("min_period_s", min_period_s, config::Range::NonNegative())
-      .CheckRange("max_period_s", max_period_s, config::Range::NonNegative())
+  return config::ValidateOptions(*this, UniformTable())
       .Check(min_period_s == 0 || max_period_s == 0 || min_period_s <= max_period_s,
              "min_period_s", min_period_s, "must be <= max_period_s")
-      .CheckRange("first_bin", static_cast<double>(first_bin), config::Range::Closed(0, 1e15))
-      .CheckRange("last_bin", static_cast<double>(last_bin), config::Range::Closed(0, 1e15))
       .Check(first_bin == 0 || last_bin == 0 || first_bin <= last_bin, "first_bin", first_bin,
              "must be <= last_bin")
       .Error();

@@ -4,6 +4,7 @@
 
 #include "evermap/core/options.h"
 #include "evermap/temporal/map_builder.h"
+#include "evermap/temporal/spectral_octree.h"
 
 namespace evermap::temporal {
 

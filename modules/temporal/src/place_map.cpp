@@ -4,11 +4,17 @@
 #include <numeric>
 
 #include "evermap/core/error.h"
+#include "evermap/temporal/spectral_octree.h"
 
 namespace evermap::temporal {
 
 PlaceMap::PlaceMap(PlaceDef def, double resolution_m)
     : def_(std::move(def)), tree_(std::make_unique<SpectralOcTree>(resolution_m)) {}
+PlaceMap::~PlaceMap() = default;
+PlaceMap::PlaceMap(PlaceMap&&) noexcept = default;
+PlaceMap& PlaceMap::operator=(PlaceMap&&) noexcept = default;
+
+size_t PlaceMap::OctreeBytes() const { return tree_->memoryUsage(); }
 
 void PlaceMap::PredictAll(double t_s, int order, std::span<float> out) const {
   if (out.size() != cells_.size()) throw UsageError("PlaceMap::PredictAll: output size mismatch");
@@ -48,6 +54,22 @@ double PlaceMap::DominantPeriod(uint32_t cell) const {
   return comps.empty() ? 0.0 : cells_.candidates().periods_s()[comps.front().candidate];
 }
 
+double PlaceMap::resolution_m() const { return tree_->getResolution(); }
+
+uint16_t PlaceMap::AxisKey(double coord_m) const { return tree_->coordToKey(coord_m); }
+
+void PlaceMap::ForEachCell(const std::function<void(const CellView&)>& visit) const {
+  CellView v;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    const octomap::OcTreeKey k = it.getKey();
+    const octomap::point3d c = it.getCoordinate();
+    v.index = it->cell();
+    v.key = {k[0], k[1], k[2]};
+    v.centre_m = Eigen::Vector3f(c.x(), c.y(), c.z());
+    visit(v);
+  }
+}
+
 std::vector<uint64_t> PlaceMap::CellKeys() const {
   std::vector<uint64_t> keys(cells_.size(), 0);
   for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
@@ -59,11 +81,15 @@ std::vector<uint64_t> PlaceMap::CellKeys() const {
 
 PlaceMapBuilder::PlaceMapBuilder(PlaceDef def, const OctreeOptions& options)
     : def_(std::move(def)), options_(options),
-      tree_(std::make_unique<SpectralOcTree>(options.resolution_m)) {}
+      tree_(std::make_unique<SpectralOcTree>(options.resolution_m)),
+      scratch_(std::make_unique<ScanCells>()) {}
+PlaceMapBuilder::~PlaceMapBuilder() = default;
+PlaceMapBuilder::PlaceMapBuilder(PlaceMapBuilder&&) noexcept = default;
+PlaceMapBuilder& PlaceMapBuilder::operator=(PlaceMapBuilder&&) noexcept = default;
 
 void PlaceMapBuilder::Insert(Ticks stamp, const Eigen::Vector3f& origin,
                              std::span<const Eigen::Vector3f> points, bool registered) {
-  CastScan(*tree_, origin, points, {options_.min_range_m, options_.max_range_m}, scratch_);
+  CastScan(*tree_, origin, points, {options_.min_range_m, options_.max_range_m}, *scratch_);
   if (stats_.frames == 0) stats_.first = stamp;
   stats_.first = std::min(stats_.first, stamp);
   stats_.last = std::max(stats_.last, stamp);
@@ -79,10 +105,10 @@ void PlaceMapBuilder::Insert(Ticks stamp, const Eigen::Vector3f& origin,
     }
     samples_.push_back(node->cell() << 1 | occupied);
   };
-  for (uint64_t k : scratch_.occupied.keys()) mark(k, 1);
-  for (uint64_t k : scratch_.free.keys()) mark(k, 0);
-  stats_.samples += scratch_.occupied.keys().size() + scratch_.free.keys().size();
-  stats_.occupied_samples += scratch_.occupied.keys().size();
+  for (uint64_t k : scratch_->occupied.keys()) mark(k, 1);
+  for (uint64_t k : scratch_->free.keys()) mark(k, 0);
+  stats_.samples += scratch_->occupied.keys().size() + scratch_->free.keys().size();
+  stats_.occupied_samples += scratch_->occupied.keys().size();
 }
 
 PlaceMap PlaceMapBuilder::Finish() const {

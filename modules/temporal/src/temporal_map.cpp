@@ -8,6 +8,7 @@
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
 #include "evermap/core/options.h"
+#include "evermap/temporal/spectral_octree.h"
 
 namespace evermap::temporal {
 

@@ -5,9 +5,6 @@
 #include <memory>
 #include <optional>
 
-#include <Eigen/Cholesky>
-#include <Eigen/Geometry>
-
 #include <opengv/relative_pose/CentralRelativeAdapter.hpp>
 #include <opengv/relative_pose/methods.hpp>
 #include <opengv/sac/Ransac.hpp>
@@ -15,12 +12,17 @@
 #include <opengv/sac_problems/relative_pose/RotationOnlySacProblem.hpp>
 
 #include "pose_models.h"
+#include "pose_refinement.h"
 
 namespace evermap::vision::internal {
 namespace {
 
 using opengv::sac_problems::relative_pose::CentralRelativePoseSacProblem;
 using opengv::sac_problems::relative_pose::RotationOnlySacProblem;
+
+// Refine-and-reselect rounds at most (a 5-DOF round costs more than a planar one).
+constexpr int kPoseRefineRounds = 5;
+constexpr int kRotationRefineRounds = 10;
 
 // The adapter holds references to the bearing vectors, so they live beside
 // it. It is a plain member, not heap-allocated: OpenGV's classes carry
@@ -68,78 +70,6 @@ int SampleSize(GeneralPoseSolver s) {
   }
 }
 
-// Levenberg-Marquardt on R exp([w]x) and t on the unit sphere (5 DOF) over
-// the signed epipolar residuals of the inliers; central-difference Jacobian.
-void RefineGeneralPose(const Correspondences& c, std::span<const uint32_t> idx,
-                       Eigen::Matrix3d& rotation, Eigen::Vector3d& translation) {
-  const Eigen::Index m = static_cast<Eigen::Index>(2 * idx.size());
-  auto residuals = [&](const Eigen::Matrix3d& r, const Eigen::Vector3d& t, Eigen::VectorXd& out) {
-    const Eigen::Matrix3d e = Essential(r, t);
-    for (size_t k = 0; k < idx.size(); ++k) {
-      const Eigen::Vector3d& a = c.a[idx[k]];
-      const Eigen::Vector3d& b = c.b[idx[k]];
-      const Eigen::Vector3d eb = e * b;
-      const Eigen::Vector3d eta = e.transpose() * a;
-      const double num = a.dot(eb);
-      out(static_cast<Eigen::Index>(2 * k)) = num / std::max(eb.norm(), 1e-12);
-      out(static_cast<Eigen::Index>(2 * k + 1)) = num / std::max(eta.norm(), 1e-12);
-    }
-    return out.squaredNorm();
-  };
-  auto apply = [&](const Eigen::Matrix<double, 5, 1>& d, Eigen::Matrix3d& r, Eigen::Vector3d& t) {
-    // Tangent basis of the sphere at the current t.
-    const Eigen::Vector3d e1 = translation.unitOrthogonal();
-    const Eigen::Vector3d e2 = translation.cross(e1);
-    const Eigen::Vector3d w = d.head<3>();
-    r = rotation * (w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
-                                 : Eigen::Matrix3d::Identity());
-    t = (translation + d(3) * e1 + d(4) * e2).normalized();
-  };
-  Eigen::VectorXd r0(m), rp(m), rm(m);
-  Eigen::Matrix<double, Eigen::Dynamic, 5> jac(m, 5);
-  double cost = residuals(rotation, translation, r0);
-  double lambda = 1e-4;
-  constexpr double kStep = 1e-6;
-  Eigen::Matrix3d rt;
-  Eigen::Vector3d tt;
-  for (int iteration = 0; iteration < 20; ++iteration) {
-    for (int p = 0; p < 5; ++p) {
-      Eigen::Matrix<double, 5, 1> d = Eigen::Matrix<double, 5, 1>::Zero();
-      d(p) = kStep;
-      apply(d, rt, tt);
-      residuals(rt, tt, rp);
-      d(p) = -kStep;
-      apply(d, rt, tt);
-      residuals(rt, tt, rm);
-      jac.col(p) = (rp - rm) / (2 * kStep);
-    }
-    const Eigen::Matrix<double, 5, 5> jtj = jac.transpose() * jac;
-    const Eigen::Matrix<double, 5, 1> jtr = jac.transpose() * r0;
-    bool accepted = false;
-    while (lambda < 1e6) {
-      Eigen::Matrix<double, 5, 5> h = jtj;
-      h.diagonal() *= 1.0 + lambda;
-      const Eigen::Matrix<double, 5, 1> step = h.ldlt().solve(-jtr);
-      if (!step.allFinite()) break;
-      apply(step, rt, tt);
-      const double next = residuals(rt, tt, rp);
-      if (next < cost) {
-        const bool converged = step.norm() < 1e-12 || cost - next < 1e-15 * cost;
-        rotation = rt;
-        translation = tt;
-        r0 = rp;
-        cost = next;
-        lambda = std::max(1e-9, lambda / 10);
-        accepted = true;
-        if (converged) return;
-        break;
-      }
-      lambda *= 10;
-    }
-    if (!accepted) return;
-  }
-}
-
 // OpenGV's RANSAC on `problem` with the options' angular threshold (as
 // OpenGV's 1 - cos), iteration cap and confidence, seeded from `rng`; the
 // iterations go to `fit`. The model, or nullopt if none was found or it is
@@ -174,27 +104,26 @@ ModelFit FitGeneralPose(const Correspondences& c, const RelativePoseOptions& o, 
   if (!(translation.norm() > 1e-12)) return fit;
   translation.normalize();
   translation = CheiralTranslation(c, rotation, translation, o.inlier_threshold_rad);
+  GeneralPose pose{rotation, translation};
   std::vector<uint32_t> inliers = PoseInliers(c, rotation, translation, o.inlier_threshold_rad);
-  // Local optimisation as in the planar fitter: refine, re-select, repeat.
-  // (Not opengv::relative_pose::optimize_nonlinear: its Cayley rotation
-  // parameters are singular at 180 deg, and near it - a robot turned round -
-  // it made the fit worse in the tests.)
-  for (int round = 0; o.refine && round < 5 && inliers.size() >= 6; ++round) {
-    Eigen::Matrix3d r = rotation;
-    Eigen::Vector3d t = translation;
-    RefineGeneralPose(c, inliers, r, t);
-    t = CheiralTranslation(c, r, t, o.inlier_threshold_rad);
-    std::vector<uint32_t> again = PoseInliers(c, r, t, o.inlier_threshold_rad);
-    if (again.size() < 0.9 * inliers.size()) break;
-    rotation = r;
-    translation = t;
-    const bool same = again == inliers;
-    inliers = std::move(again);
-    if (same) break;
-  }
+  // Local optimisation as in the planar fitter, the cheirality vote after
+  // each refinement. (Not opengv::relative_pose::optimize_nonlinear: its
+  // Cayley rotation parameters are singular at 180 deg, and near it - a robot
+  // turned round - it made the fit worse in the tests.)
+  RefineUntilSettled(
+      o.refine ? kPoseRefineRounds : 0, pose, inliers,
+      [&](const GeneralPose& p, const std::vector<uint32_t>& inl) {
+        GeneralPose refined = RefinePose(c, inl, p);
+        refined.translation =
+            CheiralTranslation(c, refined.rotation, refined.translation, o.inlier_threshold_rad);
+        return std::optional(refined);
+      },
+      [&](const GeneralPose& p) {
+        return PoseInliers(c, p.rotation, p.translation, o.inlier_threshold_rad);
+      });
   fit.found = true;
-  fit.rotation = rotation;
-  fit.translation = translation;
+  fit.rotation = pose.rotation;
+  fit.translation = pose.translation;
   fit.inliers = std::move(inliers);
   return fit;
 }
@@ -209,17 +138,18 @@ ModelFit FitGeneralRotation(const Correspondences& c, const RelativePoseOptions&
   if (!model) return fit;
   Eigen::Matrix3d rotation = *model;
   std::vector<uint32_t> inliers = RotationInliers(c, rotation, o.inlier_threshold_rad);
-  for (int round = 0; o.refine && round < 10 && inliers.size() >= 2; ++round) {
-    const std::vector<int> indices(inliers.begin(), inliers.end());
-    const opengv::rotation_t refined = opengv::relative_pose::rotationOnly(data.adapter, indices);
-    if (!refined.allFinite()) break;
-    std::vector<uint32_t> again = RotationInliers(c, refined, o.inlier_threshold_rad);
-    if (again.size() < 0.9 * inliers.size()) break;
-    rotation = refined;
-    const bool same = again == inliers;
-    inliers = std::move(again);
-    if (same) break;
-  }
+  RefineUntilSettled(
+      o.refine ? kRotationRefineRounds : 0, rotation, inliers,
+      [&](const Eigen::Matrix3d&,
+          const std::vector<uint32_t>& inl) -> std::optional<Eigen::Matrix3d> {
+        if (inl.size() < 2) return std::nullopt;
+        const std::vector<int> indices(inl.begin(), inl.end());
+        const opengv::rotation_t refined =
+            opengv::relative_pose::rotationOnly(data.adapter, indices);
+        if (!refined.allFinite()) return std::nullopt;
+        return refined;
+      },
+      [&](const Eigen::Matrix3d& r) { return RotationInliers(c, r, o.inlier_threshold_rad); });
   fit.found = true;
   fit.rotation = rotation;
   fit.inliers = std::move(inliers);

@@ -9,6 +9,7 @@
 
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
 #include "hamming_kernels.h"
 
@@ -16,20 +17,24 @@ namespace evermap::vision {
 
 using config::Range;
 
+namespace {
+const config::OptionTable<MatchOptions>& MatchTable() {
+  static const config::OptionTable<MatchOptions> table = {
+      config::Number("ratio", &MatchOptions::ratio, Range::OpenClosed(0, 1)),
+      config::Flag("mutual", &MatchOptions::mutual),
+      config::Integer("max_hamming_distance", &MatchOptions::max_hamming_distance,
+                      Range::Closed(0, 32768)),
+  };
+  return table;
+}
+}  // namespace
+
 MatchOptions MatchOptions::FromConfig(const config::IniSection& s) {
-  MatchOptions o;
-  o.ratio = s.GetDouble("ratio", o.ratio, Range::OpenClosed(0, 1));
-  o.mutual = s.GetBool("mutual", o.mutual);
-  o.max_hamming_distance =
-      static_cast<int>(s.GetInt("max_hamming_distance", o.max_hamming_distance, Range::Closed(0, 32768)));
-  return o;
+  return config::ReadOptions(s, MatchTable());
 }
 
 std::optional<std::string> MatchOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("ratio", ratio, Range::OpenClosed(0, 1))
-      .CheckRange("max_hamming_distance", max_hamming_distance, Range::Closed(0, 32768))
-      .Error();
+  return config::ValidateOptions(*this, MatchTable()).Error();
 }
 
 namespace {

@@ -1,31 +1,22 @@
 // Planar-motion pose and yaw-only rotation fitters (relative_pose.h, step 2
 // "planar" and step 3): the minimal solvers, the hypothesise-and-verify
-// loops and the local optimisation.
+// loops; the local optimisation is pose_refinement.h's.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
-#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 
 #include "evermap/vision/angles.h"
 #include "pose_models.h"
+#include "pose_refinement.h"
 
 namespace evermap::vision::internal {
 namespace {
 
-constexpr int kRefineRounds = 10;
-// A refinement that loses more than 10 % of the inliers is rejected.
-constexpr double kCollapse = 0.9;
-
-// A planar pose: R = Rz(yaw), t = (cos alpha, sin alpha, 0).
-struct Planar {
-  double yaw = 0.0;
-  double alpha = 0.0;
-  Eigen::Matrix3d R() const { return RotZ(yaw); }
-  Eigen::Vector3d t() const { return {std::cos(alpha), std::sin(alpha), 0.0}; }
-};
+constexpr int kRefineRounds = 10;  // refine-and-reselect rounds at most
 
 // Rows of the linear epipolar constraint in x = (sin a, cos a, sin b', cos b').
 Eigen::Matrix<double, 1, 4> ConstraintRow(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -33,7 +24,8 @@ Eigen::Matrix<double, 1, 4> ConstraintRow(const Eigen::Vector3d& a, const Eigen:
 }
 
 // The 2-point minimal solver; returns the number of poses written (0-2).
-int SolvePlanarTwoPoint(const Correspondences& c, size_t i, size_t j, std::array<Planar, 2>& out) {
+int SolvePlanarTwoPoint(const Correspondences& c, size_t i, size_t j,
+                        std::array<PlanarPose, 2>& out) {
   Eigen::Matrix<double, 2, 4> m;
   m.row(0) = ConstraintRow(c.a[i], c.b[i]);
   m.row(1) = ConstraintRow(c.a[j], c.b[j]);
@@ -70,73 +62,6 @@ int SolvePlanarTwoPoint(const Correspondences& c, size_t i, size_t j, std::array
   return n;
 }
 
-// Signed epipolar residuals (two per correspondence) and their squared sum.
-double PoseCost(const Correspondences& c, const Planar& p, std::span<const uint32_t> idx,
-                Eigen::VectorXd* residuals) {
-  const Eigen::Matrix3d e = Essential(p.R(), p.t());
-  double cost = 0.0;
-  for (size_t k = 0; k < idx.size(); ++k) {
-    const Eigen::Vector3d& a = c.a[idx[k]];
-    const Eigen::Vector3d& b = c.b[idx[k]];
-    const Eigen::Vector3d eb = e * b;
-    const Eigen::Vector3d eta = e.transpose() * a;
-    const double num = a.dot(eb);
-    const double ra = num / std::max(eb.norm(), 1e-12);
-    const double rb = num / std::max(eta.norm(), 1e-12);
-    if (residuals != nullptr) {
-      (*residuals)(2 * k) = ra;
-      (*residuals)(2 * k + 1) = rb;
-    }
-    cost += ra * ra + rb * rb;
-  }
-  return cost;
-}
-
-// Levenberg-Marquardt on (yaw, alpha) with central-difference derivatives.
-Planar RefinePlanar(const Correspondences& c, Planar p, std::span<const uint32_t> idx) {
-  if (idx.size() < 3) return p;
-  const Eigen::Index m = static_cast<Eigen::Index>(2 * idx.size());
-  Eigen::VectorXd r(m), rp(m), rm(m);
-  Eigen::Matrix<double, Eigen::Dynamic, 2> jac(m, 2);
-  double cost = PoseCost(c, p, idx, &r);
-  double lambda = 1e-4;
-  constexpr double kStep = 1e-6;
-  for (int iteration = 0; iteration < 20; ++iteration) {
-    for (int d = 0; d < 2; ++d) {
-      Planar plus = p, minus = p;
-      (d == 0 ? plus.yaw : plus.alpha) += kStep;
-      (d == 0 ? minus.yaw : minus.alpha) -= kStep;
-      PoseCost(c, plus, idx, &rp);
-      PoseCost(c, minus, idx, &rm);
-      jac.col(d) = (rp - rm) / (2 * kStep);
-    }
-    const Eigen::Matrix2d jtj = jac.transpose() * jac;
-    const Eigen::Vector2d jtr = jac.transpose() * r;
-    bool accepted = false;
-    while (lambda < 1e6) {
-      Eigen::Matrix2d h = jtj;
-      h.diagonal() *= 1.0 + lambda;
-      const Eigen::Vector2d step = h.ldlt().solve(-jtr);
-      if (!step.allFinite()) break;
-      const Planar next{WrapToPi(p.yaw + step(0)), WrapToPi(p.alpha + step(1))};
-      const double next_cost = PoseCost(c, next, idx, &rp);
-      if (next_cost < cost) {
-        p = next;
-        r = rp;
-        const bool converged = step.norm() < 1e-12 || cost - next_cost < 1e-15 * cost;
-        cost = next_cost;
-        lambda = std::max(1e-9, lambda / 10);
-        accepted = true;
-        if (converged) return p;
-        break;
-      }
-      lambda *= 10;
-    }
-    if (!accepted) break;
-  }
-  return p;
-}
-
 // Two distinct indices, both bearings of the pair separated by more than
 // `min_angle_rad` (coincident bearings add no constraint).
 bool DrawPair(const Correspondences& c, std::mt19937_64& rng, double min_cos, size_t& i,
@@ -157,19 +82,19 @@ ModelFit FitPlanarPose(const Correspondences& c, const RelativePoseOptions& o, s
   if (c.size() < 2) return fit;
   const double max_sine = std::sin(o.inlier_threshold_rad);
   const double min_cos = std::cos(o.inlier_threshold_rad);
-  Planar best;
+  PlanarPose best;
   size_t best_count = 0;
   int needed = o.max_iterations;
-  std::array<Planar, 2> hyps;
+  std::array<PlanarPose, 2> hyps;
   for (int it = 0; it < needed && it < o.max_iterations; ++it) {
     ++fit.iterations;
     size_t i = 0, j = 0;
     if (!DrawPair(c, rng, min_cos, i, j)) continue;
     const int n = SolvePlanarTwoPoint(c, i, j, hyps);
     for (int h = 0; h < n; ++h) {
-      Planar hyp = hyps[h];
+      PlanarPose hyp = hyps[h];
       const SignedCounts counts = CountPoseInliers(c, hyp.R(), hyp.t(), max_sine);
-      if (counts.minus > counts.plus) hyp.alpha = WrapToPi(hyp.alpha + std::numbers::pi);
+      if (counts.minus > counts.plus) hyp.alpha_rad = WrapToPi(hyp.alpha_rad + std::numbers::pi);
       const size_t count = counts.best();
       if (!fit.found || count > best_count) {
         fit.found = true;
@@ -182,17 +107,13 @@ ModelFit FitPlanarPose(const Correspondences& c, const RelativePoseOptions& o, s
   }
   if (!fit.found) return fit;
   std::vector<uint32_t> inliers = PoseInliers(c, best.R(), best.t(), o.inlier_threshold_rad);
-  // Local optimisation: refine on the inliers, re-select, until the set
-  // settles (a sample-based hypothesis sits off-centre in its inlier set).
-  for (int round = 0; o.refine && round < kRefineRounds; ++round) {
-    const Planar refined = RefinePlanar(c, best, inliers);
-    std::vector<uint32_t> again = PoseInliers(c, refined.R(), refined.t(), o.inlier_threshold_rad);
-    if (again.size() < kCollapse * inliers.size()) break;
-    best = refined;
-    const bool same = again == inliers;
-    inliers = std::move(again);
-    if (same) break;
-  }
+  // Local optimisation: refine on the inliers, re-select, until the set settles.
+  RefineUntilSettled(
+      o.refine ? kRefineRounds : 0, best, inliers,
+      [&](const PlanarPose& p, const std::vector<uint32_t>& inl) {
+        return std::optional(RefinePose(c, inl, p));
+      },
+      [&](const PlanarPose& p) { return PoseInliers(c, p.R(), p.t(), o.inlier_threshold_rad); });
   fit.rotation = best.R();
   fit.translation = best.t();
   fit.inliers = std::move(inliers);
@@ -241,20 +162,19 @@ ModelFit FitPlanarRotation(const Correspondences& c, const RelativePoseOptions& 
   }
   if (!fit.found) return fit;
   std::vector<uint32_t> inliers = RotationInliers(c, RotZ(best), o.inlier_threshold_rad);
-  for (int round = 0; o.refine && round < kRefineRounds && !inliers.empty(); ++round) {
-    double s = 0.0, cs = 0.0;
-    for (uint32_t k : inliers) {
-      s += cross_z[k];
-      cs += dot_xy[k];
-    }
-    const double refined = std::atan2(s, cs);
-    std::vector<uint32_t> again = RotationInliers(c, RotZ(refined), o.inlier_threshold_rad);
-    if (again.size() < kCollapse * inliers.size()) break;
-    best = refined;
-    const bool same = again == inliers;
-    inliers = std::move(again);
-    if (same) break;
-  }
+  // Refined in closed form: the yaw maximising sum a . Rz(yaw) b.
+  RefineUntilSettled(
+      o.refine ? kRefineRounds : 0, best, inliers,
+      [&](double, const std::vector<uint32_t>& inl) -> std::optional<double> {
+        if (inl.empty()) return std::nullopt;
+        double s = 0.0, cs = 0.0;
+        for (uint32_t k : inl) {
+          s += cross_z[k];
+          cs += dot_xy[k];
+        }
+        return std::atan2(s, cs);
+      },
+      [&](double yaw) { return RotationInliers(c, RotZ(yaw), o.inlier_threshold_rad); });
   fit.rotation = RotZ(best);
   fit.inliers = std::move(inliers);
   return fit;

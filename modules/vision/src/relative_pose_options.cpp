@@ -2,8 +2,8 @@
 #include <string>
 
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
-#include "evermap/vision/angles.h"
 #include "evermap/vision/relative_pose.h"
 
 namespace evermap::vision {
@@ -11,45 +11,37 @@ namespace evermap::vision {
 using config::Range;
 
 namespace {
-constexpr double kMaxThresholdDeg = 30.0;
+const config::OptionTable<RelativePoseOptions>& PoseTable() {
+  using O = RelativePoseOptions;
+  static const config::OptionTable<O> table = {
+      config::Choice("model", &O::model,
+                     {{"planar", PoseModel::kPlanar}, {"general", PoseModel::kGeneral}}),
+      config::Choice("general_solver", &O::general_solver,
+                     {{"stewenius", GeneralPoseSolver::kStewenius},
+                      {"nister", GeneralPoseSolver::kNister},
+                      {"sevenpt", GeneralPoseSolver::kSevenPoint},
+                      {"eightpt", GeneralPoseSolver::kEightPoint}}),
+      config::Angle("inlier_threshold_deg", &O::inlier_threshold_rad, Range::OpenClosed(0, 30)),
+      config::Integer("max_iterations", &O::max_iterations, Range::Closed(1, 1000000)),
+      config::Number("confidence", &O::confidence, Range::Open(0, 1)),
+      config::Integer("min_matches", &O::min_matches, Range::Closed(2, 1000000)),
+      config::Integer("min_inliers", &O::min_inliers, Range::Closed(2, 1000000)),
+      config::Number("min_inlier_ratio", &O::min_inlier_ratio, Range::Closed(0, 1)),
+      config::Number("rotation_only_ratio", &O::rotation_only_ratio, Range::OpenClosed(0, 1)),
+      config::Flag("refine", &O::refine),
+      config::Integer("seed", &O::seed, Range::NonNegative()),
+  };
+  return table;
 }
+}  // namespace
 
 RelativePoseOptions RelativePoseOptions::FromConfig(const config::IniSection& s) {
-  RelativePoseOptions o;
-  o.model = s.GetChoice("model", {"planar", "general"}, "planar") == "planar" ? PoseModel::kPlanar
-                                                                              : PoseModel::kGeneral;
-  const std::string solver =
-      s.GetChoice("general_solver", {"stewenius", "nister", "sevenpt", "eightpt"}, "stewenius");
-  o.general_solver = solver == "nister"    ? GeneralPoseSolver::kNister
-                     : solver == "sevenpt" ? GeneralPoseSolver::kSevenPoint
-                     : solver == "eightpt" ? GeneralPoseSolver::kEightPoint
-                                           : GeneralPoseSolver::kStewenius;
-  o.inlier_threshold_rad = s.GetAngleDeg("inlier_threshold_deg", RadToDeg(o.inlier_threshold_rad),
-                                         Range::OpenClosed(0, kMaxThresholdDeg));
-  o.max_iterations =
-      static_cast<int>(s.GetInt("max_iterations", o.max_iterations, Range::Closed(1, 1000000)));
-  o.confidence = s.GetDouble("confidence", o.confidence, Range::Open(0, 1));
-  o.min_matches = static_cast<int>(s.GetInt("min_matches", o.min_matches, Range::Closed(2, 1000000)));
-  o.min_inliers = static_cast<int>(s.GetInt("min_inliers", o.min_inliers, Range::Closed(2, 1000000)));
-  o.min_inlier_ratio = s.GetDouble("min_inlier_ratio", o.min_inlier_ratio, Range::Closed(0, 1));
-  o.rotation_only_ratio =
-      s.GetDouble("rotation_only_ratio", o.rotation_only_ratio, Range::OpenClosed(0, 1));
-  o.refine = s.GetBool("refine", o.refine);
-  o.seed = static_cast<uint64_t>(s.GetInt("seed", static_cast<int64_t>(o.seed), Range::NonNegative()));
-  return o;
+  return config::ReadOptions(s, PoseTable());
 }
 
 std::optional<std::string> RelativePoseOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("inlier_threshold_rad", inlier_threshold_rad,
-                  Range::OpenClosed(0, DegToRad(kMaxThresholdDeg)))
-      .CheckRange("max_iterations", max_iterations, Range::Closed(1, 1000000))
-      .CheckRange("confidence", confidence, Range::Open(0, 1))
-      .CheckRange("min_matches", min_matches, Range::Closed(2, 1000000))
-      .CheckRange("min_inliers", min_inliers, Range::Closed(2, 1000000))
+  return config::ValidateOptions(*this, PoseTable())
       .Check(min_inliers <= min_matches, "min_inliers", min_inliers, "must be <= min_matches")
-      .CheckRange("min_inlier_ratio", min_inlier_ratio, Range::Closed(0, 1))
-      .CheckRange("rotation_only_ratio", rotation_only_ratio, Range::OpenClosed(0, 1))
       .Error();
 }
 

@@ -4,24 +4,29 @@
 #include <numeric>
 
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
 
 namespace evermap::vision {
 
 using config::Range;
 
+namespace {
+const config::OptionTable<ShortlistOptions>& ShortlistTable() {
+  static const config::OptionTable<ShortlistOptions> table = {
+      config::Integer("probe_features", &ShortlistOptions::probe_features, Range::Closed(1, 100000)),
+      config::Integer("shortlist_size", &ShortlistOptions::shortlist_size, Range::Closed(1, 100000)),
+  };
+  return table;
+}
+}  // namespace
+
 ShortlistOptions ShortlistOptions::FromConfig(const config::IniSection& s) {
-  ShortlistOptions o;
-  o.probe_features = static_cast<int>(s.GetInt("probe_features", o.probe_features, Range::Closed(1, 100000)));
-  o.shortlist_size = static_cast<int>(s.GetInt("shortlist_size", o.shortlist_size, Range::Closed(1, 100000)));
-  return o;
+  return config::ReadOptions(s, ShortlistTable());
 }
 
 std::optional<std::string> ShortlistOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("probe_features", probe_features, Range::Closed(1, 100000))
-      .CheckRange("shortlist_size", shortlist_size, Range::Closed(1, 100000))
-      .Error();
+  return config::ValidateOptions(*this, ShortlistTable()).Error();
 }
 
 namespace {

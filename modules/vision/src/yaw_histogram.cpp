@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
 #include "evermap/vision/angles.h"
 
@@ -19,28 +20,28 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 }  // namespace
 
+namespace {
+const config::OptionTable<YawHistogramOptions>& YawTable() {
+  using O = YawHistogramOptions;
+  static const config::OptionTable<O> table = {
+      config::Integer("bins", &O::bins, Range::Closed(8, 3600)),
+      config::Integer("min_matches", &O::min_matches, Range::AtLeast(1)),
+      config::Integer("min_inliers", &O::min_inliers, Range::AtLeast(1)),
+      config::Number("min_peak_ratio", &O::min_peak_ratio, Range::AtLeast(1)),
+      config::Angle("inlier_tolerance_deg", &O::inlier_tolerance_rad, Range::Open(0, 90)),
+      config::Integer("refine_iterations", &O::refine_iterations, Range::Closed(0, 100)),
+  };
+  return table;
+}
+}  // namespace
+
 YawHistogramOptions YawHistogramOptions::FromConfig(const config::IniSection& s) {
-  YawHistogramOptions o;
-  o.bins = static_cast<int>(s.GetInt("bins", o.bins, Range::Closed(8, 3600)));
-  o.min_matches = static_cast<int>(s.GetInt("min_matches", o.min_matches, Range::AtLeast(1)));
-  o.min_inliers = static_cast<int>(s.GetInt("min_inliers", o.min_inliers, Range::AtLeast(1)));
-  o.min_peak_ratio = s.GetDouble("min_peak_ratio", o.min_peak_ratio, Range::AtLeast(1));
-  o.inlier_tolerance_rad =
-      s.GetAngleDeg("inlier_tolerance_deg", RadToDeg(o.inlier_tolerance_rad), Range::Open(0, 90));
-  o.refine_iterations =
-      static_cast<int>(s.GetInt("refine_iterations", o.refine_iterations, Range::Closed(0, 100)));
-  return o;
+  return config::ReadOptions(s, YawTable());
 }
 
 std::optional<std::string> YawHistogramOptions::Validate() const {
-  return config::Validator()
-      .CheckRange("bins", bins, Range::Closed(8, 3600))
-      .CheckRange("min_matches", min_matches, Range::AtLeast(1))
-      .CheckRange("min_inliers", min_inliers, Range::AtLeast(1))
+  return config::ValidateOptions(*this, YawTable())
       .Check(min_inliers <= min_matches, "min_inliers", min_inliers, "must be <= min_matches")
-      .CheckRange("min_peak_ratio", min_peak_ratio, Range::AtLeast(1))
-      .CheckRange("inlier_tolerance_rad", inlier_tolerance_rad, Range::Open(0, kPi / 2))
-      .CheckRange("refine_iterations", refine_iterations, Range::Closed(0, 100))
       .Error();
 }
 

@@ -4,6 +4,7 @@
 
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
+#include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
 #include "world/calendar.h"
 
@@ -96,10 +97,14 @@ void CheckAcrossSections(const WorldConfig& c) {
 
 }  // namespace
 
-WorldOptions WorldOptions::FromConfig(const config::IniSection& s) {
-  WorldOptions o;
-  o.name = s.GetString("name");
-  o.seed = static_cast<std::uint64_t>(s.GetInt("seed", Range::NonNegative()));
+namespace {
+
+using config::Angle;
+using config::Integer;
+using config::Number;
+using config::OptionTable;
+
+void ReadEpoch(const config::IniSection& s, WorldOptions& o) {
   const std::string epoch = s.GetString("epoch");
   try {
     o.epoch = ParseIsoUtc(epoch);
@@ -107,39 +112,143 @@ WorldOptions WorldOptions::FromConfig(const config::IniSection& s) {
     config::ThrowInvalidOptions(
         s, "epoch = " + config::QuoteValue(epoch) + ": expected a date like 2026-11-02");
   }
-  o.floor_x_m = s.GetDouble("floor_x_m", Range::Closed(18, 40));
-  o.floor_y_m = s.GetDouble("floor_y_m", Range::Closed(11, 30));
-  o.wall_height_m = s.GetDouble("wall_height_m", Range::Closed(2.4, 4));
-  return o;
+}
+
+void CheckEpoch(const WorldOptions& o, config::Validator& v) {
+  v.Check(FloorMod(o.epoch, kTicksPerDay) == 0, "epoch", FormatIsoUtc(o.epoch),
+          "must be a midnight (UTC)");
+}
+
+const OptionTable<WorldOptions>& WorldTable() {
+  using O = WorldOptions;
+  static const OptionTable<O> table = {
+      config::Text("name", &O::name),
+      Integer("seed", &O::seed, Range::NonNegative()),
+      config::Custom<O>("epoch", ReadEpoch, CheckEpoch),
+      Number("floor_x_m", &O::floor_x_m, Range::Closed(18, 40)),
+      Number("floor_y_m", &O::floor_y_m, Range::Closed(11, 30)),
+      Number("wall_height_m", &O::wall_height_m, Range::Closed(2.4, 4)),
+  };
+  return table;
+}
+
+const OptionTable<PeopleOptions>& PeopleTable() {
+  using O = PeopleOptions;
+  static const OptionTable<O> table = {
+      Integer("desks_per_row", &O::desks_per_row, Range::Closed(1, 5)),
+      Integer("count", &O::count, Range::Closed(0, 20)),
+      Number("work_start_h", &O::work_start_h, kHour),
+      Number("work_end_h", &O::work_end_h, kHour),
+      Number("arrival_jitter_min", &O::arrival_jitter_min, Range::Closed(0, 120)),
+      Number("lunch_start_h", &O::lunch_start_h, kHour),
+      Number("lunch_end_h", &O::lunch_end_h, kHour),
+      Number("lunch_jitter_min", &O::lunch_jitter_min, Range::Closed(0, 60)),
+      Number("absence_probability", &O::absence_probability, Range::Closed(0, 1)),
+      Number("laptop_probability", &O::laptop_probability, Range::Closed(0, 1)),
+      Number("bag_probability", &O::bag_probability, Range::Closed(0, 1)),
+      Number("mug_probability", &O::mug_probability, Range::Closed(0, 1)),
+  };
+  return table;
+}
+
+const OptionTable<MeetingOptions>& MeetingTable() {
+  using O = MeetingOptions;
+  static const OptionTable<O> table = {
+      config::Choice("weekday", &O::weekday,
+                     {{"monday", 0},
+                      {"tuesday", 1},
+                      {"wednesday", 2},
+                      {"thursday", 3},
+                      {"friday", 4},
+                      {"saturday", 5},
+                      {"sunday", 6}}),
+      Number("start_h", &O::start_h, kHour),
+      Number("end_h", &O::end_h, kHour),
+      Integer("attendees", &O::attendees, Range::Closed(0, 8)),
+      Integer("extra_chairs", &O::extra_chairs, Range::Closed(0, 4)),
+  };
+  return table;
+}
+
+const OptionTable<DoorOptions>& DoorTable() {
+  using O = DoorOptions;
+  static const OptionTable<O> table = {
+      Number("entrance_open_h", &O::entrance_open_h, kHour),
+      Number("entrance_close_h", &O::entrance_close_h, kHour),
+      Number("storeroom_open_h", &O::storeroom_open_h, kHour),
+      Number("storeroom_close_h", &O::storeroom_close_h, kHour),
+  };
+  return table;
+}
+
+const OptionTable<CleaningOptions>& CleaningTable() {
+  using O = CleaningOptions;
+  static const OptionTable<O> table = {
+      Number("start_h", &O::start_h, kHour),
+      Number("end_h", &O::end_h, kHour),
+      config::Custom<O>("stop_1, stop_2, ...",
+                        [](const config::IniSection& s, O& o) { o.stops = GetNumberedXy(s, "stop_"); }),
+  };
+  return table;
+}
+
+const OptionTable<LightingOptions>& LightingTable() {
+  using O = LightingOptions;
+  static const OptionTable<O> table = {
+      Number("sunrise_h", &O::sunrise_h, kHour),
+      Number("sunset_h", &O::sunset_h, kHour),
+      Number("lamps_on_h", &O::lamps_on_h, kHour),
+      Number("lamps_off_h", &O::lamps_off_h, kHour),
+      Number("cloudiness", &O::cloudiness, Range::Closed(0, 1)),
+  };
+  return table;
+}
+
+const OptionTable<DriftOptions>& DriftTable() {
+  using O = DriftOptions;
+  static const OptionTable<O> table = {
+      Integer("poster_period_days", &O::poster_period_days, Range::Closed(1, 3650)),
+      Number("poster_change_h", &O::poster_change_h, Range::ClosedOpen(0, 24)),
+      Number("plant_height_m", &O::plant_height_m, Range::Closed(0.2, 2.5)),
+      Number("plant_growth_mm_per_day", &O::plant_growth_mm_per_day, Range::Closed(0, 100)),
+      Number("plant_max_height_m", &O::plant_max_height_m, Range::Closed(0.2, 2.5)),
+  };
+  return table;
+}
+
+const OptionTable<DeliveryOptions>& DeliveryTable() {
+  using O = DeliveryOptions;
+  static const OptionTable<O> table = {
+      Integer("day", &O::day, Range::Closed(1, 100000)),
+      Integer("days", &O::days, Range::Closed(1, 100000)),
+      Number("arrive_h", &O::arrive_h, Range::ClosedOpen(0, 24)),
+      Number("remove_h", &O::remove_h, Range::ClosedOpen(0, 24)),
+      config::Custom<O>("xy", [](const config::IniSection& s, O& o) { o.xy = GetXy(s, "xy"); }),
+      Angle("yaw_deg", &O::yaw_rad, Range::Closed(-180, 180)),
+      Number("size_m", &O::size_m, Range::Closed(0.2, 1.5)),
+  };
+  return table;
+}
+
+}  // namespace
+
+// Every key is required (ReadRequiredOptions): see the file comment.
+WorldOptions WorldOptions::FromConfig(const config::IniSection& s) {
+  return config::ReadRequiredOptions(s, WorldTable());
 }
 
 std::optional<std::string> WorldOptions::Validate() const {
-  return config::Validator()
+  return config::ValidateOptions(*this, WorldTable())
       .Check(!name.empty(), "name", name, "must not be empty")
-      .Check(FloorMod(epoch, kTicksPerDay) == 0, "epoch", FormatIsoUtc(epoch),
-             "must be a midnight (UTC)")
       .Error();
 }
 
 PeopleOptions PeopleOptions::FromConfig(const config::IniSection& s) {
-  PeopleOptions o;
-  o.desks_per_row = static_cast<int>(s.GetInt("desks_per_row", Range::Closed(1, 5)));
-  o.count = static_cast<int>(s.GetInt("count", Range::Closed(0, 20)));
-  o.work_start_h = s.GetDouble("work_start_h", kHour);
-  o.work_end_h = s.GetDouble("work_end_h", kHour);
-  o.arrival_jitter_min = s.GetDouble("arrival_jitter_min", Range::Closed(0, 120));
-  o.lunch_start_h = s.GetDouble("lunch_start_h", kHour);
-  o.lunch_end_h = s.GetDouble("lunch_end_h", kHour);
-  o.lunch_jitter_min = s.GetDouble("lunch_jitter_min", Range::Closed(0, 60));
-  o.absence_probability = s.GetDouble("absence_probability", Range::Closed(0, 1));
-  o.laptop_probability = s.GetDouble("laptop_probability", Range::Closed(0, 1));
-  o.bag_probability = s.GetDouble("bag_probability", Range::Closed(0, 1));
-  o.mug_probability = s.GetDouble("mug_probability", Range::Closed(0, 1));
-  return o;
+  return config::ReadRequiredOptions(s, PeopleTable());
 }
 
 std::optional<std::string> PeopleOptions::Validate() const {
-  return config::Validator()
+  return config::ValidateOptions(*this, PeopleTable())
       .Check(work_start_h < work_end_h, "work_start_h", work_start_h, "must be < work_end_h")
       .Check(lunch_start_h < lunch_end_h, "lunch_start_h", lunch_start_h, "must be < lunch_end_h")
       .Check(work_start_h - arrival_jitter_min / 60.0 >= 0.5, "work_start_h", work_start_h,
@@ -148,23 +257,11 @@ std::optional<std::string> PeopleOptions::Validate() const {
 }
 
 MeetingOptions MeetingOptions::FromConfig(const config::IniSection& s) {
-  MeetingOptions o;
-  static constexpr const char* kDays[] = {"monday", "tuesday",  "wednesday", "thursday",
-                                          "friday", "saturday", "sunday"};
-  const std::string day = s.GetChoice(
-      "weekday", {"monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday"});
-  for (int k = 0; k < 7; ++k) {
-    if (day == kDays[k]) o.weekday = k;
-  }
-  o.start_h = s.GetDouble("start_h", kHour);
-  o.end_h = s.GetDouble("end_h", kHour);
-  o.attendees = static_cast<int>(s.GetInt("attendees", Range::Closed(0, 8)));
-  o.extra_chairs = static_cast<int>(s.GetInt("extra_chairs", Range::Closed(0, 4)));
-  return o;
+  return config::ReadRequiredOptions(s, MeetingTable());
 }
 
 std::optional<std::string> MeetingOptions::Validate() const {
-  return config::Validator()
+  return config::ValidateOptions(*this, MeetingTable())
       .Check(weekday < 5, "weekday", weekday, "must be a working day (monday..friday)")
       .Check(start_h < end_h, "start_h", start_h, "must be < end_h")
       .Check(start_h >= 0.5, "start_h", start_h, "must be >= 0.5 (chairs arrive 15 min before)")
@@ -172,16 +269,11 @@ std::optional<std::string> MeetingOptions::Validate() const {
 }
 
 DoorOptions DoorOptions::FromConfig(const config::IniSection& s) {
-  DoorOptions o;
-  o.entrance_open_h = s.GetDouble("entrance_open_h", kHour);
-  o.entrance_close_h = s.GetDouble("entrance_close_h", kHour);
-  o.storeroom_open_h = s.GetDouble("storeroom_open_h", kHour);
-  o.storeroom_close_h = s.GetDouble("storeroom_close_h", kHour);
-  return o;
+  return config::ReadRequiredOptions(s, DoorTable());
 }
 
 std::optional<std::string> DoorOptions::Validate() const {
-  return config::Validator()
+  return config::ValidateOptions(*this, DoorTable())
       .Check(entrance_open_h < entrance_close_h, "entrance_open_h", entrance_open_h,
              "must be < entrance_close_h")
       .Check(storeroom_open_h < storeroom_close_h, "storeroom_open_h", storeroom_open_h,
@@ -190,15 +282,11 @@ std::optional<std::string> DoorOptions::Validate() const {
 }
 
 CleaningOptions CleaningOptions::FromConfig(const config::IniSection& s) {
-  CleaningOptions o;
-  o.start_h = s.GetDouble("start_h", kHour);
-  o.end_h = s.GetDouble("end_h", kHour);
-  o.stops = GetNumberedXy(s, "stop_");
-  return o;
+  return config::ReadRequiredOptions(s, CleaningTable());
 }
 
 std::optional<std::string> CleaningOptions::Validate() const {
-  return config::Validator()
+  return config::ValidateOptions(*this, CleaningTable())
       .Check(start_h < end_h, "start_h", start_h, "must be < end_h")
       .Check(!stops.empty() && stops.size() <= 6, "stop_1", static_cast<int>(stops.size()),
              "1 to 6 cart stops stop_1, stop_2, ... are required")
@@ -206,52 +294,34 @@ std::optional<std::string> CleaningOptions::Validate() const {
 }
 
 LightingOptions LightingOptions::FromConfig(const config::IniSection& s) {
-  LightingOptions o;
-  o.sunrise_h = s.GetDouble("sunrise_h", kHour);
-  o.sunset_h = s.GetDouble("sunset_h", kHour);
-  o.lamps_on_h = s.GetDouble("lamps_on_h", kHour);
-  o.lamps_off_h = s.GetDouble("lamps_off_h", kHour);
-  o.cloudiness = s.GetDouble("cloudiness", Range::Closed(0, 1));
-  return o;
+  return config::ReadRequiredOptions(s, LightingTable());
 }
 
 std::optional<std::string> LightingOptions::Validate() const {
-  return config::Validator()
+  return config::ValidateOptions(*this, LightingTable())
       .Check(sunrise_h < sunset_h, "sunrise_h", sunrise_h, "must be < sunset_h")
       .Check(lamps_on_h < lamps_off_h, "lamps_on_h", lamps_on_h, "must be < lamps_off_h")
       .Error();
 }
 
 DriftOptions DriftOptions::FromConfig(const config::IniSection& s) {
-  DriftOptions o;
-  o.poster_period_days = static_cast<int>(s.GetInt("poster_period_days", Range::Closed(1, 3650)));
-  o.poster_change_h = s.GetDouble("poster_change_h", Range::ClosedOpen(0, 24));
-  o.plant_height_m = s.GetDouble("plant_height_m", Range::Closed(0.2, 2.5));
-  o.plant_growth_mm_per_day = s.GetDouble("plant_growth_mm_per_day", Range::Closed(0, 100));
-  o.plant_max_height_m = s.GetDouble("plant_max_height_m", Range::Closed(0.2, 2.5));
-  return o;
+  return config::ReadRequiredOptions(s, DriftTable());
 }
 
 std::optional<std::string> DriftOptions::Validate() const {
-  return config::Validator()
+  return config::ValidateOptions(*this, DriftTable())
       .Check(plant_height_m <= plant_max_height_m, "plant_height_m", plant_height_m,
              "must be <= plant_max_height_m")
       .Error();
 }
 
 DeliveryOptions DeliveryOptions::FromConfig(const config::IniSection& s) {
-  DeliveryOptions o;
-  o.day = static_cast<int>(s.GetInt("day", Range::Closed(1, 100000)));
-  o.days = static_cast<int>(s.GetInt("days", Range::Closed(1, 100000)));
-  o.arrive_h = s.GetDouble("arrive_h", Range::ClosedOpen(0, 24));
-  o.remove_h = s.GetDouble("remove_h", Range::ClosedOpen(0, 24));
-  o.xy = GetXy(s, "xy");
-  o.yaw_rad = s.GetAngleDeg("yaw_deg", Range::Closed(-180, 180));
-  o.size_m = s.GetDouble("size_m", Range::Closed(0.2, 1.5));
-  return o;
+  return config::ReadRequiredOptions(s, DeliveryTable());
 }
 
-std::optional<std::string> DeliveryOptions::Validate() const { return std::nullopt; }
+std::optional<std::string> DeliveryOptions::Validate() const {
+  return config::ValidateOptions(*this, DeliveryTable()).Error();
+}
 
 WorldConfig ReadWorldConfig(const config::IniFile& ini) {
   WorldConfig c;

@@ -34,6 +34,12 @@
 // LoadOptions() runs FromConfig() then Validate() and throws a ConfigError
 // "<file> [section]: min_gap_m = 3: must be < spacing_m".
 //
+// Components do not write the two functions out like this: they declare
+// each key once in an OptionTable (option_table.h) - key, member, Range,
+// unit - from which FromConfig reads (defaults: the struct's initialisers)
+// and Validate checks every range; Validate adds only the cross-field rules.
+// The example shows what such a table stands for.
+//
 // This header also holds the value vocabulary that ini.h and Validate()
 // share, so a rule is stated and reported the same way everywhere: Range,
 // the strict Parse*() functions, and the FormatNumber / QuoteValue /
@@ -85,6 +91,12 @@ class Range {
   bool Contains(double value) const;
   // "<noun>", "<noun> > 0", "<noun> <= 5", "<noun> in (0, 100]".
   std::string Describe(std::string_view noun = "a number") const;
+  // The same interval in other units: both bounds mapped through `convert`,
+  // which must be increasing (degrees to radians, say) and keep infinities.
+  template <class Convert>
+  Range Converted(Convert convert) const {
+    return Range(convert(lo_), lo_open_, convert(hi_), hi_open_);
+  }
 
  private:
   Range(double lo, bool lo_open, double hi, bool hi_open);

@@ -11,4 +11,9 @@ namespace evermap {
 // JSON. Printable text is returned unchanged.
 std::string Printable(std::string_view text);
 
+// `value` with exactly `decimals` digits after the point, like printf's
+// "%.*f" (correctly rounded, any magnitude; "nan", "inf", "-inf"), for
+// tables and messages. decimals in 0..17.
+std::string FormatFixed(double value, int decimals);
+
 }  // namespace evermap

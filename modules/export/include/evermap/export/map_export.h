@@ -6,10 +6,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "evermap/map/hybrid_map.h"
+#include "evermap/map/map_bundle.h"
 
 namespace evermap::exporting {
 
@@ -26,6 +28,16 @@ namespace evermap::exporting {
 std::string MapSummaryJson(const map::HybridMap& map);
 void WriteMapJson(const map::HybridMap& map, const std::string& path);
 
+// ---- JSON description of a bundle (`map info --json`) ------------------------
+// {"format": "evermap map info", "version": 1, "map" (location), "format_version",
+//  "saved_utc", "created_by", "teach_source", "created_utc", "memory", "nodes" (count),
+//  "edges": {"total", "odometry", "visual"}, "root", "applied_days", "ltm_features",
+//  "stm_features", "files": {name: {"size", "sha256"}}, "total_bytes",
+//  "node_table": [node objects exactly as in the summary above]}.
+// One schema per object: a node is described the same way by both documents.
+std::string MapInfoJson(const map::HybridMap& map, const map::BundleManifest& manifest,
+                        const std::string& location);
+
 // ---- .3Dscene (mrpt::opengl::COpenGLScene, serialized) --------------------
 // Per node: a small box at its pose (named "node <id>"), a text label
 // ("n<id>"), and its LTM (and optionally STM) features as a coloured point
@@ -40,7 +52,10 @@ struct SceneExportOptions {
   double node_size_m = 0.12;     // edge length of the node boxes
   bool include_stm = true;
   float point_size_px = 3.0f;
+  // The first violated rule ("<field> = <value>: must be ..."), or nullopt.
+  std::optional<std::string> Validate() const;
 };
+// The functions below throw ConfigError for options that do not validate.
 // Objects in the scene: 2 edge sets + 3 per node.
 size_t SceneObjectCount(const map::HybridMap& map);
 std::vector<uint8_t> EncodeMapScene(const map::HybridMap& map, const SceneExportOptions& options = {});
@@ -57,6 +72,7 @@ struct TopViewOptions {
   double pixels_per_m = 60.0;  // reduced automatically to fit max_size_px
   int margin_px = 60;
   int max_size_px = 4000;
+  std::optional<std::string> Validate() const;
 };
 struct TopViewSize {
   int width = 0;

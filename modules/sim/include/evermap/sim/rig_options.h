@@ -58,8 +58,12 @@ struct PanoramaOptions {
 // centre and the given horizontal field of view.
 PinholeCamera PinholeFromHfov(int width, int height, double hfov_rad);
 
+// The RGB-D camera's horizontal field of view unless hfov_deg says otherwise.
+inline constexpr double kDefaultRgbdHfovRad = 1.0122909661567112;  // 58 deg
+
 struct RgbdOptions {
-  PinholeCamera camera = PinholeFromHfov(320, 240, 1.0122909661567112);  // 58 deg
+  // Keys width, height (pixels) and hfov_deg; the pinhole model follows.
+  PinholeCamera camera = PinholeFromHfov(320, 240, kDefaultRgbdHfovRad);
   double mount_x_m = 0.12;
   double mount_height_m = 1.0;
   double max_range_m = 5.0;

@@ -37,15 +37,20 @@ struct OrderError {
 };
 
 struct OrderSelection {
-  std::vector<OrderError> table;  // orders 0..max_order, in order
+  std::vector<OrderError> table;  // the orders tried, in order
   int chosen_order = 0;
 };
 
 using Predictor = std::function<double(double t_s)>;
 using FitFunction = std::function<Predictor(int order)>;
 
-// std::invalid_argument if max_order < 0, tolerance < 0 or `fit` returns an
-// empty predictor.
+// Tries `orders` (any non-empty list of orders >= 0; the table follows its
+// order, and "the smallest order" of the choice means the first in the list).
+// std::invalid_argument if `orders` is empty or holds a negative order,
+// tolerance < 0 or `fit` returns an empty predictor.
+OrderSelection SelectOrder(std::span<const TimedSample> train, std::span<const TimedSample> heldout,
+                           std::span<const int> orders, const FitFunction& fit, double tolerance = 0.0);
+// The orders 0..max_order (std::invalid_argument if max_order < 0).
 OrderSelection SelectOrder(std::span<const TimedSample> train,
                            std::span<const TimedSample> heldout, int max_order,
                            const FitFunction& fit, double tolerance = 0.0);

@@ -10,9 +10,15 @@
 // Because the components of a cell are kept by decreasing magnitude, the
 // order-k model is the first k components of the stored model, so orders
 // 0..max_order are all available from one array.
+//
+// Readers outside the module (the exports) see the cells through
+// ForEachCell / AxisKey / resolution_m, never through OctoMap: tree() is for
+// the module's own ray casting and map file codec, and OctoMap's headers
+// stay out of this one (include spectral_octree.h to use tree()).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -21,14 +27,29 @@
 #include "evermap/core/time.h"
 #include "evermap/spectral/spectral_array.h"
 #include "evermap/temporal/frame.h"
-#include "evermap/temporal/spectral_octree.h"
+#include "evermap/temporal/cell_index.h"
 #include "evermap/temporal/temporal_options.h"
 
 namespace evermap::temporal {
 
+class SpectralOcTree;
+struct ScanCells;
+
 struct PlaceDef {
   std::string name;
   Pose2D pose;  // the place frame in the odometry/world frame
+};
+
+// An OctoMap key of a full-depth cell: 16 bits per axis (spectral_octree.h).
+struct CellKey {
+  uint16_t x = 0, y = 0, z = 0;
+};
+
+// One cell of a place's octree as readers outside the module see it.
+struct CellView {
+  uint32_t index = kNoCell;  // into cells() and PredictAll's output
+  CellKey key;
+  Eigen::Vector3f centre_m;  // cell centre in the place frame
 };
 
 struct PlaceStats {
@@ -42,9 +63,13 @@ struct PlaceStats {
 class PlaceMap {
  public:
   PlaceMap(PlaceDef def, double resolution_m);
+  ~PlaceMap();
+  PlaceMap(PlaceMap&&) noexcept;
+  PlaceMap& operator=(PlaceMap&&) noexcept;
 
   const PlaceDef& def() const { return def_; }
   const std::string& name() const { return def_.name; }
+  // The octree itself: for the temporal module's ray casting and codec.
   const SpectralOcTree& tree() const { return *tree_; }
   SpectralOcTree& tree() { return *tree_; }
   const spectral::SpectralArray& cells() const { return cells_; }
@@ -61,11 +86,20 @@ class PlaceMap {
   void PredictCells(double t_s, int order, std::span<const uint32_t> cells, std::span<float> out) const;
   // Period of the strongest component of a cell, 0 for a static cell.
   double DominantPeriod(uint32_t cell) const;
+  // Edge length of a cell.
+  double resolution_m() const;
+  // The key of a coordinate (metres, place frame) along any one axis, as
+  // OctoMap computes it (no range check: coordinates beyond the key range
+  // wrap, as OctoMap's coordToKey does).
+  uint16_t AxisKey(double coord_m) const;
+  // Every cell of the octree, in OctoMap's leaf order (fixed for a given
+  // map, so exports are deterministic).
+  void ForEachCell(const std::function<void(const CellView&)>& visit) const;
   // Packed key of every cell, by index (increasing: cells are numbered in key order).
   std::vector<uint64_t> CellKeys() const;
 
   // Memory held: octree nodes (OctoMap's count) and the spectral array.
-  size_t OctreeBytes() const { return tree_->memoryUsage(); }
+  size_t OctreeBytes() const;
   size_t SpectralBytes() const { return cells_.MemoryBytes(); }
 
  private:
@@ -82,6 +116,9 @@ class PlaceMap {
 class PlaceMapBuilder {
  public:
   PlaceMapBuilder(PlaceDef def, const OctreeOptions& options);
+  ~PlaceMapBuilder();
+  PlaceMapBuilder(PlaceMapBuilder&&) noexcept;
+  PlaceMapBuilder& operator=(PlaceMapBuilder&&) noexcept;
 
   const PlaceDef& def() const { return def_; }
   const OctreeOptions& options() const { return options_; }
@@ -109,7 +146,7 @@ class PlaceMapBuilder {
   std::vector<uint64_t> keys_;     // packed key by provisional index
   std::vector<Epoch> epochs_;
   std::vector<uint32_t> samples_;  // index << 1 | occupied
-  ScanCells scratch_;
+  std::unique_ptr<ScanCells> scratch_;
   Cloud reference_;
   PlaceStats stats_;
 };

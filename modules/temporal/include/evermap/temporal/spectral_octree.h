@@ -31,9 +31,9 @@
 #include <span>
 #include <vector>
 
-namespace evermap::temporal {
+#include "evermap/temporal/cell_index.h"
 
-inline constexpr uint32_t kNoCell = 0xFFFFFFFFu;
+namespace evermap::temporal {
 
 class SpectralNode : public octomap::OcTreeDataNode<uint32_t> {
  public:

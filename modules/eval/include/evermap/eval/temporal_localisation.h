@@ -1,0 +1,65 @@
+// Error rates of place recognition by occupancy (temporal/localisation.h)
+// against the ground-truth place labels of a run (place_labels.h): the
+// Table I protocol of Krajník et al. for the occupancy modality. Every range
+// frame of the source is aligned to every place once and then scored with
+// each requested spectral order; a frame counts for an order's error rate
+// when it carries a label, and is an error when the best place is not the
+// labelled one (or no place could be scored).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "evermap/core/time.h"
+#include "evermap/temporal/localisation.h"
+
+namespace evermap::io {
+class ObservationSource;
+}
+
+namespace evermap::eval {
+
+// One frame scored with one order.
+struct LocalisationTrial {
+  Ticks stamp = 0;
+  int order = 0;
+  size_t order_index = 0;  // index into the requested orders
+  std::string truth;       // empty: the frame has no label
+  std::string chosen;      // place name, or "none"
+  bool correct() const { return chosen == truth; }
+  std::vector<double> distances;  // by place, the normalised Hamming distances
+};
+
+struct OrderErrors {
+  int order = 0;
+  uint64_t labelled = 0;
+  uint64_t errors = 0;
+  double rate() const { return labelled > 0 ? static_cast<double>(errors) / static_cast<double>(labelled) : 0.0; }
+};
+
+struct TemporalLocalisationReport {
+  uint64_t frames = 0;  // frames scored (non-empty, of the selected sensor)
+  std::vector<OrderErrors> per_order;
+};
+
+struct TemporalLocalisationRequest {
+  std::vector<int> orders;  // each in 0..map max_order
+  std::string sensor;       // only frames of this sensor label; empty = all
+  int range_image_decimation = 4;
+};
+
+// Runs the source once. `on_trial` (may be empty) sees every trial in order.
+TemporalLocalisationReport EvaluateTemporalLocalisation(
+    io::ObservationSource& source, const temporal::TemporalMap& map, const temporal::Localiser& localiser,
+    const TemporalLocalisationRequest& request, const std::function<void(const LocalisationTrial&)>& on_trial = {});
+
+// The per-trial CSV of `temporal localise --csv`:
+// stamp,order,truth,chosen,correct,d_<place>... (stamp ISO UTC, correct 1/0,
+// empty without a label; distances with 4 decimals).
+std::string LocalisationCsvHeader(const temporal::TemporalMap& map);
+std::string LocalisationCsvRow(const LocalisationTrial& trial);
+
+}  // namespace evermap::eval
