@@ -14,6 +14,7 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     sim_command.cpp
     sim_common.cpp
     sim_record_command.cpp
+    source_arg.cpp
     temporal_command.cpp
     spectral_eval.cpp
     vision_command.cpp

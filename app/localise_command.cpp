@@ -17,13 +17,14 @@
 #include "evermap/map/map_bundle.h"
 #include "evermap/vision/angles.h"
 #include "map_input.h"
+#include "source_arg.h"
 
 namespace evermap::app {
 namespace {
 
 struct LocaliseArgs {
   std::string map;
-  std::string rawlog;
+  RawlogInput rawlog;
   std::string ini;
   std::string mode;  // empty: [map_localise] mode
   std::string csv;
@@ -37,7 +38,8 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   const vision::EquirectCamera camera = MapCamera(hybrid, a.map);
   map::ViewMode mode = config.pipeline.localise.mode;
   if (!a.mode.empty()) mode = *map::ParseViewMode(a.mode);
-  const map::KeyframeRead read = ReadKeyframes(a.rawlog, a.label, camera, config.features, false, ctx);
+  io::RawlogSource source = OpenRawlog(a.rawlog);
+  const map::KeyframeRead read = ReadKeyframes(source, a.label, camera, config.features, false, ctx);
   const map::Localiser localiser(hybrid, mode, config.pipeline.localise, config.pipeline.matching,
                                  config.pipeline.pose);
 
@@ -69,7 +71,7 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   if (a.json) {
     nlohmann::json j;
     j["map"] = a.map;
-    j["rawlog"] = a.rawlog;
+    j["rawlog"] = a.rawlog.path;
     j["mode"] = map::ViewModeName(mode);
     j["panoramas"] = read.keyframes.size();
     j["localised"] = localised;
@@ -104,9 +106,7 @@ void AddLocaliseCommands(CLI::App& root, AppContext& ctx) {
   cmd->add_option("--map", args->map, "Map bundle directory (*.evmap)")
       ->required()
       ->type_name("DIR");
-  cmd->add_option("--rawlog", args->rawlog, "Rawlog with the query panoramas")
-      ->required()
-      ->type_name("FILE");
+  AddRawlogInput(*cmd, args->rawlog, "Rawlog with the query panoramas");
   AddIniOption(*cmd, args->ini, "map pipeline and vision sections, e.g. ini/map.ini");
   cmd->add_option("--mode", args->mode,
                   "Reference views: static (teach) | adaptive (LTM); default [map_localise] mode")

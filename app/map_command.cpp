@@ -16,6 +16,7 @@
 #include "evermap/map/teach.h"
 #include "evermap/vision/angles.h"
 #include "map_input.h"
+#include "source_arg.h"
 #include "map_inspect_command.h"
 
 namespace evermap::app {
@@ -23,7 +24,7 @@ namespace {
 
 // ---- build -------------------------------------------------------------------
 struct BuildArgs {
-  std::string rawlog;
+  RawlogInput rawlog;
   std::string ini;
   std::string output;
   std::string label = "PANO";
@@ -32,21 +33,22 @@ struct BuildArgs {
 
 void RunBuild(const BuildArgs& a, AppContext& ctx) {
   const MapConfig config = LoadMapConfig(a.ini);
+  io::RawlogSource source = OpenRawlog(a.rawlog);
   const map::KeyframeRead read =
-      ReadKeyframes(a.rawlog, a.label, config.camera, config.features, true, ctx);
+      ReadKeyframes(source, a.label, config.camera, config.features, true, ctx);
   if (read.keyframes.empty()) {
-    throw DataError(a.rawlog + ": no panoramas labelled \"" + a.label + "\" with odometry (" +
+    throw DataError(a.rawlog.path + ": no panoramas labelled \"" + a.label + "\" with odometry (" +
                     std::to_string(read.panoramas) + " panoramas, " +
                     std::to_string(read.observations) + " observations)");
   }
   map::TeachResult taught = map::Teach(read.keyframes, config.pipeline);
-  taught.map.teach_source = std::filesystem::path(a.rawlog).filename().string();
+  taught.map.teach_source = std::filesystem::path(a.rawlog.path).filename().string();
   map::SaveBundle(taught.map, a.output);
   const map::TeachReport& r = taught.report;
 
   nlohmann::json j;
   j["map"] = a.output;
-  j["rawlog"] = a.rawlog;
+  j["rawlog"] = a.rawlog.path;
   j["panoramas"] = read.keyframes.size();
   j["travelled_m"] = r.travelled_m;
   j["nodes"] = taught.map.nodes.size();
@@ -85,7 +87,7 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
 // ---- update ------------------------------------------------------------------
 struct UpdateArgs {
   std::string map;
-  std::string rawlog;
+  RawlogInput rawlog;
   std::string ini;
   std::string label = "PANO";
   bool json = false;
@@ -106,7 +108,8 @@ void RunUpdate(const UpdateArgs& a, AppContext& ctx) {
   if (!(config.pipeline.memory == hybrid.memory_options)) {
     ctx.logger.Warn("[memory] differs from the map's memory options; the map's are used");
   }
-  const map::KeyframeRead read = ReadKeyframes(a.rawlog, a.label, camera, config.features, false, ctx);
+  io::RawlogSource source = OpenRawlog(a.rawlog);
+  const map::KeyframeRead read = ReadKeyframes(source, a.label, camera, config.features, false, ctx);
   const map::UpdateResult result = map::ApplyDailyUpdate(hybrid, read.keyframes, config.pipeline);
   bool changed = false;
   for (const auto& d : result.days) changed = changed || !d.skipped;
@@ -115,7 +118,7 @@ void RunUpdate(const UpdateArgs& a, AppContext& ctx) {
   const int64_t teach_day = map::DayNumber(hybrid.created, config.pipeline.update.day_boundary_h);
   nlohmann::json j;
   j["map"] = a.map;
-  j["rawlog"] = a.rawlog;
+  j["rawlog"] = a.rawlog.path;
   j["panoramas"] = read.keyframes.size();
   j["saved"] = changed;
   nlohmann::json days = nlohmann::json::array();
@@ -179,7 +182,7 @@ void AddMapCommands(CLI::App& root, AppContext& ctx) {
   auto build = std::make_shared<BuildArgs>();
   auto* b =
       map_cmd->add_subcommand("build", "Teach: build a map from a run's panoramas and odometry");
-  b->add_option("--rawlog", build->rawlog, "Teach run rawlog")->required()->type_name("FILE");
+  AddRawlogInput(*b, build->rawlog, "Teach run rawlog");
   AddIniOption(*b, build->ini, "map pipeline and vision sections, e.g. ini/map.ini");
   AddOutputOption(*b, build->output, "Map bundle directory to write (*.evmap)", true);
   b->add_option("--label", build->label, "Sensor label of the panoramas")->capture_default_str();
@@ -192,7 +195,7 @@ void AddMapCommands(CLI::App& root, AppContext& ctx) {
   u->add_option("--map", update->map, "Map bundle directory (*.evmap), updated in place")
       ->required()
       ->type_name("DIR");
-  u->add_option("--rawlog", update->rawlog, "The day's rawlog")->required()->type_name("FILE");
+  AddRawlogInput(*u, update->rawlog, "The day's rawlog");
   AddIniOption(*u, update->ini, "map pipeline and vision sections, e.g. ini/map.ini");
   u->add_option("--label", update->label, "Sensor label of the panoramas")->capture_default_str();
   AddJsonFlag(*u, update->json);

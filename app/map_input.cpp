@@ -5,7 +5,7 @@
 #include "evermap/core/options.h"
 #include "evermap/core/options_file.h"
 #include "evermap/core/progress.h"
-#include "evermap/io/rawlog_source.h"
+#include "evermap/io/observation_source.h"
 #include "evermap/map/hybrid_map.h"
 #include "evermap/vision/view_shortlist.h"
 #include "evermap/vision/yaw_histogram.h"
@@ -25,20 +25,19 @@ MapConfig LoadMapConfig(const std::string& ini_path) {
   return c;
 }
 
-map::KeyframeRead ReadKeyframes(const std::string& rawlog, const std::string& label,
+map::KeyframeRead ReadKeyframes(io::ObservationSource& source, const std::string& label,
                                 std::optional<vision::EquirectCamera> camera,
                                 const vision::FeatureOptions& features, bool need_odometry, AppContext& ctx) {
-  io::RawlogSource source(rawlog);
   map::KeyframeReadOptions options;
   options.label = label;
   options.camera = std::move(camera);
   options.features = features;
   options.need_odometry = need_odometry;
-  ProgressLine progress("reading " + rawlog, 0, ctx.ShowProgress(), " panoramas");
+  ProgressLine progress("reading " + source.Name(), 0, ctx.ShowProgress(), " panoramas");
   map::KeyframeRead read = map::ReadKeyframes(source, options, [&](uint64_t n) { progress.Update(n); });
   progress.Finish();
   if (read.without_odometry > 0) {
-    ctx.logger.Warn(rawlog + ": " + std::to_string(read.without_odometry) +
+    ctx.logger.Warn(source.Name() + ": " + std::to_string(read.without_odometry) +
                     " panoramas before the first odometry were skipped");
   }
   return read;

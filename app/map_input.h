@@ -14,6 +14,9 @@
 namespace evermap::map {
 struct HybridMap;
 }
+namespace evermap::io {
+class ObservationSource;
+}
 
 namespace evermap::app {
 
@@ -28,10 +31,10 @@ struct MapConfig {
 // keys are a ConfigError naming them).
 MapConfig LoadMapConfig(const std::string& ini_path);
 
-// Keyframes of the panoramas labelled `label` of `rawlog` (map/keyframe_reader.h),
+// Keyframes of the panoramas labelled `label` of `source` (map/keyframe_reader.h),
 // with a progress line and a warning for panoramas skipped before the first
-// odometry. DataError / IoError name the file.
-map::KeyframeRead ReadKeyframes(const std::string& rawlog, const std::string& label,
+// odometry. DataError / IoError name the source.
+map::KeyframeRead ReadKeyframes(io::ObservationSource& source, const std::string& label,
                                 std::optional<vision::EquirectCamera> camera,
                                 const vision::FeatureOptions& features, bool need_odometry, AppContext& ctx);
 

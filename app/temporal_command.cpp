@@ -16,12 +16,12 @@
 #include "evermap/core/text.h"
 #include "evermap/eval/temporal_localisation.h"
 #include "evermap/export/temporal_export.h"
-#include "evermap/io/rawlog_source.h"
 #include "evermap/temporal/localisation.h"
 #include "evermap/temporal/map_builder.h"
 #include "evermap/temporal/place_measures.h"
 #include "evermap/temporal/range_frames.h"
 #include "orders_arg.h"
+#include "source_arg.h"
 
 namespace evermap::app {
 namespace {
@@ -58,7 +58,8 @@ void PrintMemory(const PlaceMap& p) {
 
 // ---- build -----------------------------------------------------------------
 struct BuildArgs {
-  std::string rawlog, places, ini, output, sensor;
+  RawlogInput rawlog;
+  std::string places, ini, output, sensor;
 };
 
 void RunBuild(const BuildArgs& a, AppContext& ctx) {
@@ -69,7 +70,7 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
   uint64_t frames = 0, used = 0, registered = 0;
   RangeFrameOptions ro;
   ro.range_image_decimation = cfg.octree.range_image_decimation;
-  io::RawlogSource source(a.rawlog);
+  io::RawlogSource source = OpenRawlog(a.rawlog);
   ReadRangeFrames(source, ro, [&](const RangeFrame& f) {
     if (!a.sensor.empty() && f.sensor_label != a.sensor) return;
     const FrameOutcome out = builder.Add(f);
@@ -80,7 +81,7 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
   });
   progress.Finish();
   if (used == 0) {
-    throw DataError(a.rawlog + ": no range frame with odometry within place_radius_m of a place in " + a.places);
+    throw DataError(a.rawlog.path + ": no range frame with odometry within place_radius_m of a place in " + a.places);
   }
   const TemporalMap map = builder.Finish();
   SaveTemporalMap(map, a.output);
@@ -137,7 +138,9 @@ void RunPredict(const PredictArgs& a) {
 
 // ---- localise --------------------------------------------------------------
 struct LocaliseArgs {
-  std::string map, rawlog, ini, orders = "0..4", csv, sensor;
+  std::string map;
+  RawlogInput rawlog;
+  std::string ini, orders = "0..4", csv, sensor;
 };
 
 void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
@@ -151,7 +154,7 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   request.orders = orders;
   request.sensor = a.sensor;
   request.range_image_decimation = map.octree.range_image_decimation;
-  io::RawlogSource source(a.rawlog);
+  io::RawlogSource source = OpenRawlog(a.rawlog);
   uint64_t scored = 0;
   const eval::TemporalLocalisationReport report =
       eval::EvaluateTemporalLocalisation(source, map, localiser, request, [&](const eval::LocalisationTrial& t) {
@@ -165,7 +168,7 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
         std::cout << line << "\n";
       });
   progress.Finish();
-  if (report.frames == 0) throw DataError(a.rawlog + ": no range frames");
+  if (report.frames == 0) throw DataError(a.rawlog.path + ": no range frames");
   std::cout << "error rate per order over " << report.frames << " frames:\n";
   for (const eval::OrderErrors& e : report.per_order) {
     if (e.labelled == 0) {
@@ -206,8 +209,7 @@ void AddTemporalCommands(CLI::App& root, AppContext& ctx) {
 
   auto build_args = std::make_shared<BuildArgs>();
   auto* build = group->add_subcommand("build", "Build a temporal map (.evtm) from a rawlog");
-  build->add_option("--rawlog", build_args->rawlog, "Input rawlog (RGB-D or 2D scans with odometry)")
-      ->required()->type_name("FILE");
+  AddRawlogInput(*build, build_args->rawlog, "Input rawlog (RGB-D or 2D scans with odometry)");
   build->add_option("--places", build_args->places, "Places INI (one section per place: x_m, y_m, yaw_deg)")
       ->required()->type_name("FILE");
   AddIniOption(*build, build_args->ini, "[temporal_octree] / [temporal_registration], e.g. ini/temporal.ini");
@@ -233,7 +235,7 @@ void AddTemporalCommands(CLI::App& root, AppContext& ctx) {
   auto loc_args = std::make_shared<LocaliseArgs>();
   auto* loc = group->add_subcommand("localise", "Recognise the place of every frame by occupancy (Hamming)");
   loc->add_option("--map", loc_args->map, "Temporal map (.evtm)")->required()->type_name("FILE");
-  loc->add_option("--rawlog", loc_args->rawlog, "Rawlog to localise")->required()->type_name("FILE");
+  AddRawlogInput(*loc, loc_args->rawlog, "Rawlog to localise");
   loc->add_option("--order", loc_args->orders, "Orders to compare: 0..4, 2 or 0,2,4")->capture_default_str();
   AddIniOption(*loc, loc_args->ini, "[temporal_registration] / [temporal_localisation], e.g. ini/temporal.ini");
   loc->add_option("--sensor", loc_args->sensor, "Use only frames of this sensor label");

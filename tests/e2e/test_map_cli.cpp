@@ -154,6 +154,20 @@ TEST_F(MapCli, UsageErrorsExitTwo) {
                 .exit_code,
             2);
   EXPECT_EQ(EvermapWithoutLeakCheck("map").exit_code, 2);
+  EXPECT_EQ(EvermapWithoutLeakCheck("map build --rawlog " + Shipped("teach.rawlog") + " --odometry wheels -o " +
+                                    ShellQuote((dir_->path() / "w.evmap").string()))
+                .exit_code,
+            2);
+}
+
+// The odometry policy is the user's to choose: the shipped teach run carries
+// CObservationOdometry only, so with --odometry actions no panorama has odometry.
+TEST_F(MapCli, OdometryPolicyIsApplied) {
+  const auto r = EvermapWithoutLeakCheck("map build --rawlog " + Shipped("teach.rawlog") +
+                                         " --odometry actions -o " + ShellQuote((dir_->path() / "a.evmap").string()));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no panoramas labelled \"PANO\" with odometry (68 panoramas"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_->path() / "a.evmap"));
 }
 
 }  // namespace
