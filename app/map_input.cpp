@@ -36,6 +36,11 @@ map::KeyframeRead ReadKeyframes(io::ObservationSource& source, const std::string
   ProgressLine progress("reading " + source.Name(), 0, ctx.ShowProgress(), " panoramas");
   map::KeyframeRead read = map::ReadKeyframes(source, options, [&](uint64_t n) { progress.Update(n); });
   progress.Finish();
+  if (read.source.odometry_ignored > 0) {
+    ctx.logger.Warn(source.Name() + ": odometry from " + io::OdometryPolicyName(read.source.used) + "; " +
+                    std::to_string(read.source.odometry_ignored) +
+                    " odometry readings of the other kind were ignored (choose with --odometry)");
+  }
   if (read.without_odometry > 0) {
     ctx.logger.Warn(source.Name() + ": " + std::to_string(read.without_odometry) +
                     " panoramas before the first odometry were skipped");

@@ -35,6 +35,7 @@ evermap_add_module(map
     ${EVERMAP_MAP_PIPELINE_SOURCES}
   PUBLIC_DEPS
     evermap::core
+    evermap::io
     evermap::memory
     evermap::vision
     Eigen3::Eigen
@@ -45,6 +46,5 @@ evermap_add_module(map
     nlohmann_json::nlohmann_json
     Threads::Threads
     # pipelines
-    evermap::io
     mrpt::obs
 )

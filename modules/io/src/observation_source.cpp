@@ -4,6 +4,8 @@
 #include <mrpt/obs/CObservationComment.h>
 #include <mrpt/obs/CObservationOdometry.h>
 
+#include <stdexcept>
+
 namespace evermap::io {
 namespace {
 
@@ -92,6 +94,7 @@ bool IsGroundTruth(const mrpt::obs::CObservation& obs) {
 }
 
 SourceStats ObservationSource::Run(const ItemVisitor& visit, const GroundTruthVisitor& ground_truth) {
+  if (!visit) throw std::invalid_argument("ObservationSource::Run: no item visitor");
   Filter filter(policy_, visit, ground_truth);
   Produce(filter);
   return filter.stats();

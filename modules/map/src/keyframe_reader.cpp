@@ -28,7 +28,7 @@ KeyframeRead ReadKeyframes(io::ObservationSource& source, const KeyframeReadOpti
   KeyframeRead out;
   out.camera = options.camera;
   vision::FeatureExtractor extractor(options.features);
-  source.Run([&](const io::SourceItem& item) {
+  out.source = source.Run([&](const io::SourceItem& item) {
     ++out.observations;
     const auto* img = dynamic_cast<const mrpt::obs::CObservationImage*>(item.observation);
     if (img == nullptr || img->sensorLabel != options.label) return;

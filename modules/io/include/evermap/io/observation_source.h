@@ -80,8 +80,9 @@ class ObservationSource {
   // For messages: the file path, "simulator (office, patrol)", ...
   virtual std::string Name() const = 0;
 
-  // Streams the whole run once, in order. Exceptions of the visitors and
-  // of the implementation (DataError / IoError naming the source) propagate.
+  // Streams the whole run once, in order (`visit` must not be empty;
+  // `ground_truth` may be). Exceptions of the visitors and of the
+  // implementation (DataError / IoError naming the source) propagate.
   SourceStats Run(const ItemVisitor& visit, const GroundTruthVisitor& ground_truth = {});
 
   void set_odometry_policy(OdometryPolicy policy) { policy_ = policy; }

@@ -12,13 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "evermap/io/observation_source.h"
 #include "evermap/map/keyframe.h"
 #include "evermap/vision/equirect_camera.h"
 #include "evermap/vision/features.h"
-
-namespace evermap::io {
-class ObservationSource;
-}
 
 namespace evermap::map {
 
@@ -38,6 +35,7 @@ struct KeyframeRead {
   uint64_t panoramas = 0;
   uint64_t without_odometry = 0;    // panoramas before the first odometry
   std::optional<vision::EquirectCamera> camera;  // the model used (nullopt: no panorama)
+  io::SourceStats source;  // what the source delivered (odometry kind used, ignored)
 };
 
 // Runs the source once. `progress` (may be empty) gets the keyframe count.
