@@ -1,5 +1,6 @@
-// Reading a rawlog's observations in this process, for the pipelines
-// (teach, daily update, localisation, temporal maps).
+// Reading a rawlog's entries in this process: the low-level reader under
+// RawlogSource (rawlog_source.h), which is what the pipelines use - it adds
+// the odometry policy and the ground-truth side channel.
 //
 // MRPT's loader must never see a corrupt file (rawlog_scan.h), so
 // ReadObservations() first proves with ScanRawlog() that every entry
