@@ -68,7 +68,7 @@ void RunEval(const EvalArgs& a, AppContext& ctx) {
     rows.push_back(row);
   }
   const int best = result.best_order;
-  const double best_error = result.best_error;
+  const double best_error = result.best().tests.front().error;
   if (a.json) {
     const nlohmann::json j = {{"train", a.train},     {"kind", a.kind},
                               {"samples", train.size()}, {"orders", rows},

@@ -153,7 +153,7 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   eval::TemporalLocalisationRequest request;
   request.orders = orders;
   request.sensor = a.sensor;
-  request.range_image_decimation = map.octree.range_image_decimation;
+  request.frames.range_image_decimation = map.octree.range_image_decimation;
   io::RawlogSource source = OpenRawlog(a.rawlog);
   uint64_t scored = 0;
   const eval::TemporalLocalisationReport report =

@@ -33,10 +33,14 @@ OrderEvaluation EvaluateOrders(const spectral::Timeline& train, std::span<const 
         return [model](double t) { return spectral::Estimate(*model, t); };
       });
   out.best_order = selection.chosen_order;
-  for (const OrderScore& r : out.rows) {
-    if (r.order == out.best_order) out.best_error = r.tests.front().error;
-  }
   return out;
+}
+
+const OrderScore& OrderEvaluation::best() const {
+  for (const OrderScore& r : rows) {
+    if (r.order == best_order) return r;
+  }
+  throw std::logic_error("OrderEvaluation: no row for the best order");
 }
 
 }  // namespace evermap::eval

@@ -4,7 +4,6 @@
 
 #include "evermap/eval/place_labels.h"
 #include "evermap/io/observation_source.h"
-#include "evermap/temporal/range_frames.h"
 
 namespace evermap::eval {
 
@@ -16,11 +15,9 @@ TemporalLocalisationReport EvaluateTemporalLocalisation(io::ObservationSource& s
   TemporalLocalisationReport report;
   for (const int order : request.orders) report.per_order.push_back(OrderErrors{order, 0, 0});
   PlaceLabels labels;
-  temporal::RangeFrameOptions frame_options;
-  frame_options.range_image_decimation = request.range_image_decimation;
   source.Run(
       [&](const io::SourceItem& item) {
-        const auto frame = temporal::RangeFrameOf(*item.observation, item.odometry, frame_options);
+        const auto frame = temporal::RangeFrameOf(*item.observation, item.odometry, request.frames);
         if (!frame || frame->points_sensor.empty()) return;
         if (!request.sensor.empty() && frame->sensor_label != request.sensor) return;
         ++report.frames;

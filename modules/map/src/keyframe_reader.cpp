@@ -26,7 +26,7 @@ vision::EquirectCamera CameraOf(const mrpt::obs::CObservationImage& img, const s
 KeyframeRead ReadKeyframes(io::ObservationSource& source, const KeyframeReadOptions& options,
                            const std::function<void(uint64_t)>& progress) {
   KeyframeRead out;
-  out.camera = options.camera;
+  std::optional<vision::EquirectCamera> camera = options.camera;
   vision::FeatureExtractor extractor(options.features);
   out.source = source.Run([&](const io::SourceItem& item) {
     ++out.observations;
@@ -37,12 +37,12 @@ KeyframeRead ReadKeyframes(io::ObservationSource& source, const KeyframeReadOpti
       ++out.without_odometry;
       return;
     }
-    if (!out.camera) out.camera = CameraOf(*img, source.Name());
+    if (!camera) camera = CameraOf(*img, source.Name());
     Keyframe k;
     k.stamp = img->timestamp.time_since_epoch().count();
     k.odometry = item.odometry.value_or(Pose2D{});
     try {
-      k.view = vision::ViewFromObservation(*img, *out.camera, extractor);
+      k.view = vision::ViewFromObservation(*img, *camera, extractor);
     } catch (const DataError& e) {
       throw DataError(source.Name() + ": " + e.what());
     }

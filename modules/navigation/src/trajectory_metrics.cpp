@@ -22,9 +22,7 @@ double DistanceToSegment(const Point2& p, const Point2& a, const Point2& b) {
 }
 
 void CheckStep(double step_m) {
-  if (!(step_m > 0.0) || !std::isfinite(step_m)) {
-    throw std::invalid_argument("trajectory metrics: the resampling step must be a finite number > 0");
-  }
+  if (auto error = MetricOptions{step_m}.Validate()) throw std::invalid_argument("trajectory metrics: " + *error);
 }
 
 }  // namespace

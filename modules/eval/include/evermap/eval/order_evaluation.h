@@ -29,7 +29,8 @@ struct OrderScore {
 struct OrderEvaluation {
   std::vector<OrderScore> rows;  // in the requested order
   int best_order = 0;
-  double best_error = 0.0;       // on the first held-out timeline
+  // The row of best_order (its tests.front().error is the error it was chosen by).
+  const OrderScore& best() const;
 };
 
 using ModelFit = std::function<spectral::Model(int order)>;

@@ -15,6 +15,7 @@
 
 #include "evermap/core/time.h"
 #include "evermap/temporal/localisation.h"
+#include "evermap/temporal/range_frames.h"
 
 namespace evermap::io {
 class ObservationSource;
@@ -48,7 +49,7 @@ struct TemporalLocalisationReport {
 struct TemporalLocalisationRequest {
   std::vector<int> orders;  // each in 0..map max_order
   std::string sensor;       // only frames of this sensor label; empty = all
-  int range_image_decimation = 4;
+  temporal::RangeFrameOptions frames;  // how observations become range frames
 };
 
 // Runs the source once. `on_trial` (may be empty) sees every trial in order.

@@ -34,7 +34,6 @@ struct KeyframeRead {
   uint64_t observations = 0;        // delivered by the source (ground truth excluded)
   uint64_t panoramas = 0;
   uint64_t without_odometry = 0;    // panoramas before the first odometry
-  std::optional<vision::EquirectCamera> camera;  // the model used (nullopt: no panorama)
   io::SourceStats source;  // what the source delivered (odometry kind used, ignored)
 };
 

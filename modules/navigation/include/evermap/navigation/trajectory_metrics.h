@@ -32,7 +32,7 @@ struct Point2 {
 };
 
 struct MetricOptions {
-  double resample_step_m = 0.05;  // ds, > 0
+  double resample_step_m = 0.05;  // ds, in (0, 10] m
   std::optional<std::string> Validate() const;
 };
 
@@ -42,7 +42,8 @@ double TrajectoryLength(std::span<const Point2> points);
 // Points every `step_m` of arc length from the first point along the
 // polyline (the last point is kept when it is more than half a step beyond
 // the previous sample). Repeated points add no length. Fewer than 2 distinct
-// points give the input back.
+// points give the input back. std::invalid_argument for a step that
+// MetricOptions::Validate rejects (not in (0, 10] m).
 std::vector<Point2> ResampleByArcLength(std::span<const Point2> points, double step_m);
 
 // Eq. 7 with the curvature above; 0 for paths shorter than 3 samples.
