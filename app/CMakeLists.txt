@@ -6,6 +6,8 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     map_command.cpp
     map_input.cpp
     map_inspect_command.cpp
+    navigate_command.cpp
+    navigation_report.cpp
     orders_arg.cpp
     rawlog_command.cpp
     rawlog_report.cpp
@@ -28,6 +30,7 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     evermap::sim
     evermap::temporal
     evermap::eval
+    evermap::navigation
     mrpt::obs
     opencv_core opencv_imgproc opencv_imgcodecs
     CLI11::CLI11

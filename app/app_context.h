@@ -35,5 +35,6 @@ void AddSimCommands(CLI::App& root, AppContext& ctx);
 void AddMapCommands(CLI::App& root, AppContext& ctx);
 void AddLocaliseCommands(CLI::App& root, AppContext& ctx);
 void AddTemporalCommands(CLI::App& root, AppContext& ctx);
+void AddNavigationCommands(CLI::App& root, AppContext& ctx);  // navigate, heading
 
 }  // namespace evermap::app

@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
   evermap::app::AddMapCommands(root, ctx);
   evermap::app::AddLocaliseCommands(root, ctx);
   evermap::app::AddTemporalCommands(root, ctx);
+  evermap::app::AddNavigationCommands(root, ctx);
 
   try {
     root.parse(argc, argv);

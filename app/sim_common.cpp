@@ -3,10 +3,13 @@
 #include <filesystem>
 #include <numbers>
 
+#include <mrpt/obs/CObservation.h>
+
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
 #include "evermap/core/options.h"
 #include "evermap/core/options_file.h"
+#include "evermap/io/rawlog_writer.h"
 
 namespace evermap::app {
 
@@ -29,12 +32,14 @@ SimConfig LoadSimConfig(const std::string& ini_path) {
   return c;
 }
 
-sim::Pose2 ParsePoseArg(const std::string& text) {
+sim::Pose2 ParsePoseArg(const std::string& text, const std::string& option) {
   std::vector<double> values;
   if (auto error = config::ParseDoubleList(text, config::Range::Any(), values); error || values.size() != 3) {
-    throw UsageError("--pose " + config::QuoteValue(text) + ": expected x,y,yaw_deg (metres, degrees), e.g. 4.5,6,90");
+    throw UsageError(option + " " + config::QuoteValue(text) + ": expected x,y,yaw_deg (metres, degrees), e.g. 4.5,6,90");
   }
   return {values[0], values[1], values[2] * std::numbers::pi / 180.0};
 }
+
+void RawlogSink::Add(const mrpt::obs::CObservation& observation) { writer_.Write(observation); }
 
 }  // namespace evermap::app

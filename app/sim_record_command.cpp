@@ -25,15 +25,6 @@ struct RecordArgs {
   bool json = false;
 };
 
-class RawlogSink : public sim::ObservationSink {
- public:
-  explicit RawlogSink(io::RawlogWriter& writer) : writer_(writer) {}
-  void Add(const mrpt::obs::CObservation& observation) override { writer_.Write(observation); }
-
- private:
-  io::RawlogWriter& writer_;
-};
-
 void RunRecord(const RecordArgs& a, AppContext& ctx) {
   const auto scenario = sim::ParseScenario(a.scenario);
   if (!scenario) throw UsageError("--scenario " + a.scenario + ": expected teach, route or patrol");

@@ -1,14 +1,20 @@
 # Evaluation against ground truth (architecture.md, `eval`): the only module
 # that reads the ground-truth side channel of an observation source. Error
-# rates, result tables and, later, the experiment runners.
+# rates, result tables, closed-loop navigation runs in the simulator and,
+# later, the experiment runners.
 evermap_add_module(eval
   SOURCES
     src/order_evaluation.cpp
     src/place_labels.cpp
+    src/sim_navigation.cpp
+    src/taught_path.cpp
     src/temporal_localisation.cpp
   PUBLIC_DEPS
     evermap::core
     evermap::io
+    evermap::map
+    evermap::navigation
+    evermap::sim
     evermap::spectral
     evermap::temporal
   PRIVATE_DEPS

@@ -38,6 +38,7 @@ set_source_files_properties(${EVERMAP_SIM_RENDER_SOURCES} PROPERTIES COMPILE_OPT
 
 # Sensors, robot, recording (src/).
 set(EVERMAP_SIM_ROBOT_SOURCES
+  src/drive_log.cpp
   src/drive_recorder.cpp
   src/environment.cpp
   src/environment_sensors.cpp
@@ -52,6 +53,7 @@ set(EVERMAP_SIM_ROBOT_SOURCES
   src/rig_options.cpp
   src/robot.cpp
   src/route_follower.cpp
+  src/sim_panorama_source.cpp
   src/sim_source.cpp
 )
 

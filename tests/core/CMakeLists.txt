@@ -17,5 +17,5 @@ evermap_add_test(core
 evermap_add_test(ini_files
   SOURCES test_ini_files.cpp
   DEPS evermap::core evermap::io evermap::spectral evermap::vision evermap::sim evermap::memory
-    evermap::map evermap::temporal evermap::test_support
+    evermap::map evermap::navigation evermap::temporal evermap::test_support
   LABELS core)

@@ -13,6 +13,7 @@
 #include "evermap/map/graph_optimiser.h"
 #include "evermap/map/map_options.h"
 #include "evermap/memory/memory_options.h"
+#include "evermap/navigation/navigation_config.h"
 #include "evermap/spectral/nonuniform_model.h"
 #include "evermap/sim/recorder.h"
 #include "evermap/sim/rig_options.h"
@@ -84,9 +85,12 @@ std::vector<std::filesystem::path> ShippedIniFiles() {
   for (const auto& e :
        std::filesystem::recursive_directory_iterator(evermap::testing::SourceDir() / "ini")) {
     // World files (ini/worlds/) are read whole by sim::World (WorldFilesLoad);
-    // places.ini, one section per place, by temporal::LoadPlaces (PlacesFileLoads).
+    // places.ini, one section per place, by temporal::LoadPlaces (PlacesFileLoads);
+    // navigation.ini, whose MRPT navigator sections only the navigator can
+    // check, by navigation::NavigationConfig::Load (NavigationFileLoads).
     if (e.path().parent_path().filename() == "worlds") continue;
     if (e.path().filename() == "places.ini") continue;
+    if (e.path().filename() == "navigation.ini") continue;
     if (e.path().extension() == ".ini") files.push_back(e.path());
   }
   return files;
@@ -123,6 +127,11 @@ TEST(ShippedIni, WorldFilesLoad) {
 TEST(ShippedIni, PlacesFileLoads) {
   const auto ini = config::IniFile::Load((evermap::testing::SourceDir() / "ini/places.ini").string());
   EXPECT_EQ(temporal::LoadPlaces(ini).size(), 8u);
+}
+
+TEST(ShippedIni, NavigationFileLoads) {
+  const auto path = (evermap::testing::SourceDir() / "ini/navigation.ini").string();
+  EXPECT_NO_THROW(navigation::NavigationConfig::Load(path));
 }
 
 TEST(ShippedIni, SimDefaultsMatchTheCode) {

@@ -2,6 +2,7 @@ evermap_add_test(e2e
   SOURCES
     test_cli.cpp
     test_map_cli.cpp
+    test_navigate_cli.cpp
     test_rawlog_info_cli.cpp
     test_sim_cli.cpp
     test_spectral_cli.cpp

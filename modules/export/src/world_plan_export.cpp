@@ -10,21 +10,31 @@
 #include "evermap/core/atomic_file.h"
 #include "evermap/export/image_file.h"
 #include "evermap/export/world_export.h"
+#include "legend.h"
 #include "world_box.h"
 
 namespace evermap::exporting {
 namespace {
 
-cv::Mat DrawFloorPlan(const sim::World& world, const sim::Scene& scene, double pixels_per_m) {
-  const Eigen::Vector2d lo = world.floor_min() - Eigen::Vector2d::Constant(0.5);
-  const Eigen::Vector2d hi = world.floor_max() + Eigen::Vector2d::Constant(0.5);
-  const int width = static_cast<int>(std::ceil((hi.x() - lo.x()) * pixels_per_m));
-  const int height = static_cast<int>(std::ceil((hi.y() - lo.y()) * pixels_per_m));
-  cv::Mat image(height, width, CV_8UC3, cv::Scalar(250, 250, 250));
-  auto px = [&](const Eigen::Vector2d& p) {
+// World metres -> plan pixels: x to the right, y up, 0.5 m margin.
+struct PlanFrame {
+  Eigen::Vector2d lo, hi;
+  double pixels_per_m;
+  PlanFrame(const sim::World& world, double ppm)
+      : lo(world.floor_min() - Eigen::Vector2d::Constant(0.5)),
+        hi(world.floor_max() + Eigen::Vector2d::Constant(0.5)),
+        pixels_per_m(ppm) {}
+  cv::Point2f operator()(const Eigen::Vector2d& p) const {
     return cv::Point2f(static_cast<float>((p.x() - lo.x()) * pixels_per_m),
                        static_cast<float>((hi.y() - p.y()) * pixels_per_m));
-  };
+  }
+};
+
+cv::Mat DrawFloorPlan(const sim::World& world, const sim::Scene& scene, double pixels_per_m) {
+  const PlanFrame px(world, pixels_per_m);
+  const int width = static_cast<int>(std::ceil((px.hi.x() - px.lo.x()) * pixels_per_m));
+  const int height = static_cast<int>(std::ceil((px.hi.y() - px.lo.y()) * pixels_per_m));
+  cv::Mat image(height, width, CV_8UC3, cv::Scalar(250, 250, 250));
   // Lower boxes first, so taller ones (walls, shelves) stay visible on top.
   std::vector<size_t> order(scene.boxes.size());
   std::iota(order.begin(), order.end(), 0);
@@ -68,7 +78,46 @@ cv::Mat DrawFloorPlan(const sim::World& world, const sim::Scene& scene, double p
   return image;
 }
 
+cv::Scalar Bgr(const std::array<uint8_t, 3>& rgb) { return cv::Scalar(rgb[2], rgb[1], rgb[0]); }
+
 }  // namespace
+
+std::vector<uint8_t> RenderPathsPng(const sim::World& world, const sim::Scene& scene,
+                                    const std::vector<PlanPath>& paths, const std::string& title,
+                                    double pixels_per_m) {
+  cv::Mat plan = DrawFloorPlan(world, scene, pixels_per_m);
+  const PlanFrame px(world, pixels_per_m);
+  for (const PlanPath& path : paths) {
+    std::vector<cv::Point> line;
+    for (const Eigen::Vector2d& p : path.points) line.push_back(px(p));
+    if (line.size() >= 2) cv::polylines(plan, line, false, Bgr(path.rgb), path.thickness, cv::LINE_AA);
+    if (path.mark_end && !line.empty()) cv::circle(plan, line.back(), 4, Bgr(path.rgb), cv::FILLED, cv::LINE_AA);
+  }
+  int labelled = 0;
+  for (const PlanPath& path : paths) labelled += path.label.empty() ? 0 : 1;
+  const int per_row = 3;
+  const int rows = (title.empty() ? 0 : 1) + (labelled + per_row - 1) / per_row;
+  const cv::Mat out = legend::WithBand(plan, 10 + 20 * std::max(rows, 1), [&](cv::Mat& image, int top) {
+    int row = 0;
+    if (!title.empty()) legend::Text(image, title, cv::Point(10, top + 18 + 20 * row++), cv::Scalar(20, 20, 20));
+    int column = 0;
+    for (const PlanPath& path : paths) {
+      if (path.label.empty()) continue;
+      legend::LineSample(image, cv::Point(10 + 200 * column, top + 14 + 20 * row), Bgr(path.rgb), path.thickness,
+                         path.label, cv::Scalar(20, 20, 20));
+      if (++column == per_row) {
+        column = 0;
+        ++row;
+      }
+    }
+  });
+  return EncodeImage(out, ".png", "the path plan");
+}
+
+void WritePathsPng(const sim::World& world, const sim::Scene& scene, const std::vector<PlanPath>& paths,
+                   const std::string& path, const std::string& title, double pixels_per_m) {
+  WriteFileAtomically(path, RenderPathsPng(world, scene, paths, title, pixels_per_m));
+}
 
 std::vector<uint8_t> RenderFloorPlanPng(const sim::World& world, const sim::Scene& scene, double pixels_per_m) {
   return EncodeImage(DrawFloorPlan(world, scene, pixels_per_m), ".png", "the floor plan");

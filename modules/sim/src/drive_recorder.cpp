@@ -6,6 +6,7 @@
 
 #include "environment_sensors.h"
 #include "evermap/core/error.h"
+#include "evermap/sim/drive_log.h"
 #include "evermap/sim/environment.h"
 #include "evermap/sim/range_sensors.h"
 #include "evermap/sim/route_follower.h"
@@ -13,24 +14,6 @@
 #include "record_internal.h"
 
 namespace evermap::sim::detail {
-namespace {
-
-// A sensor that fires every period_s of simulated time (never if 0).
-class Schedule {
- public:
-  explicit Schedule(double period_s) : period_s_(period_s) {}
-  bool Due(double t_s) {
-    if (period_s_ <= 0 || t_s + 1e-9 < next_s_) return false;
-    next_s_ += period_s_ * std::max(1.0, std::floor((t_s - next_s_) / period_s_ + 1.0));
-    return true;
-  }
-
- private:
-  double period_s_;
-  double next_s_ = 0.0;
-};
-
-}  // namespace
 
 void RecordDrives(const World& world, const RigOptions& rig, const RecordOptions& options,
                   const RecordRequest& request, CountingSink& sink, RecordSummary& summary,
@@ -47,9 +30,8 @@ void RecordDrives(const World& world, const RigOptions& rig, const RecordOptions
     SimRobot robot(rig.robot, rig.odometry, follower.StartPose(), run_seed);
     Environment env(world, rig.robot.height_m);
     std::mt19937_64 sensor_rng(MixSeed(run_seed, 3));
-    Schedule odometry(options.odometry_period_s), sonar(options.sonar_period_s),
-        laser(rig.laser.enabled ? options.laser_period_s : 0.0), panorama(options.panorama_period_s),
-        rgbd(options.rgbd_period_s);
+    DriveLog log(rig, options, sink, sensor_rng);
+    PeriodicSchedule panorama(options.panorama_period_s), rgbd(options.rgbd_period_s);
     // The operator's imperfect line: a slow sideways sway with a per-run phase.
     const double phase = std::uniform_real_distribution<double>(0, 2 * std::numbers::pi)(sensor_rng);
 
@@ -64,17 +46,10 @@ void RecordDrives(const World& world, const RigOptions& rig, const RecordOptions
       }
       const Ticks t = t0 + SecondsToTicks(t_s);
       const Pose2 pose = robot.true_pose();
-      if (odometry.Due(t_s)) {
-        sink.Add(*MakeGroundTruth(pose, t));
-        sink.Add(*MakeOdometry(robot.odometry_pose(), robot.speed_mps(), robot.turn_rate_rad_s(), t,
-                               rig.odometry.label));
-      }
-      const bool want_sonar = sonar.Due(t_s), want_laser = laser.Due(t_s);
+      log.Sense(robot, env, t);
       const bool want_pano = panorama.Due(t_s), want_rgbd = rgbd.Due(t_s);
-      if (want_sonar || want_laser || want_pano || want_rgbd) {
+      if (want_pano || want_rgbd) {
         const Renderer& renderer = env.RendererAt(t);
-        if (want_sonar) sink.Add(*MakeSonar(SenseSonar(renderer, pose, rig.sonar, sensor_rng), t, rig.sonar));
-        if (want_laser) sink.Add(*MakeLaser(SenseLaser(renderer, pose, rig.laser, sensor_rng), t, rig.laser));
         if (want_pano) sink.Add(*RenderPanoramaObservation(renderer, pose, t, rig.panorama));
         if (want_rgbd) sink.Add(*RenderRgbdObservation(renderer, pose, t, rig.rgbd, sensor_rng));
       }
@@ -95,8 +70,7 @@ void RecordDrives(const World& world, const RigOptions& rig, const RecordOptions
     }
     // Final state, so the run ends with the robot's resting pose.
     const Ticks t_end = t0 + SecondsToTicks(robot.time_s());
-    sink.Add(*MakeGroundTruth(robot.true_pose(), t_end));
-    sink.Add(*MakeOdometry(robot.odometry_pose(), 0.0, 0.0, t_end, rig.odometry.label));
+    log.Finish(robot, t_end);
     summary.distance_m += robot.distance_m();
     ++summary.runs;
   }

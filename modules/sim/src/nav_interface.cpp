@@ -97,4 +97,7 @@ bool SimNavInterface::senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mr
 double SimNavInterface::getNavigationTime() { return robot_.time_s() - navigation_start_s_; }
 void SimNavInterface::resetNavigationTimer() { navigation_start_s_ = robot_.time_s(); }
 
+bool SimNavInterface::startWatchdog(float /*period_ms*/) { return true; }
+bool SimNavInterface::stopWatchdog() { return true; }
+
 }  // namespace evermap::sim

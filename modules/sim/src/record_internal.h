@@ -13,10 +13,10 @@ namespace evermap::sim::detail {
 inline constexpr Ticks kTicksPerDay = 86400 * kTicksPerSecond;
 
 // Counts and forwards observations.
-class CountingSink {
+class CountingSink final : public ObservationSink {
  public:
   CountingSink(ObservationSink& sink, RecordSummary& summary) : sink_(sink), summary_(summary) {}
-  void Add(const mrpt::obs::CObservation& obs) {
+  void Add(const mrpt::obs::CObservation& obs) override {
     sink_.Add(obs);
     ++summary_.observations;
     ++summary_.observations_by_label[obs.sensorLabel];

@@ -4,6 +4,7 @@
 // (core/atomic_file.h). MRPT and OpenCV stay inside the implementation files.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,5 +31,24 @@ std::vector<uint8_t> RenderFloorPlanPng(const sim::World& world, const sim::Scen
                                         double pixels_per_m = 40.0);
 void WriteFloorPlanPng(const sim::World& world, const sim::Scene& scene, const std::string& path,
                        double pixels_per_m = 40.0);
+
+// ---- paths over the floor plan ------------------------------------------------------
+// A path to draw over the floor plan: world-frame points in order, an RGB
+// colour, a line width in pixels and a legend label.
+struct PlanPath {
+  std::vector<Eigen::Vector2d> points;
+  std::array<uint8_t, 3> rgb = {200, 30, 30};
+  int thickness = 2;
+  std::string label;
+  bool mark_end = true;  // a filled dot at the last point
+};
+// The floor plan of RenderFloorPlanPng with `paths` drawn on top in order
+// and a legend band (one line sample per labelled path) under it, plus an
+// optional `title` in the band.
+std::vector<uint8_t> RenderPathsPng(const sim::World& world, const sim::Scene& scene,
+                                    const std::vector<PlanPath>& paths, const std::string& title = "",
+                                    double pixels_per_m = 40.0);
+void WritePathsPng(const sim::World& world, const sim::Scene& scene, const std::vector<PlanPath>& paths,
+                   const std::string& path, const std::string& title = "", double pixels_per_m = 40.0);
 
 }  // namespace evermap::exporting

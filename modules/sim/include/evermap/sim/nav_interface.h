@@ -53,6 +53,10 @@ class SimNavInterface : public mrpt::nav::CRobot2NavInterface {
   bool senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt::system::TTimeStamp& timestamp) override;
   double getNavigationTime() override;
   void resetNavigationTimer() override;
+  // The simulated base has no watchdog (a command holds until the next one);
+  // MRPT's defaults would only log that they do nothing.
+  bool startWatchdog(float period_ms) override;
+  bool stopWatchdog() override;
 
  private:
   SimRobot& robot_;

@@ -1,0 +1,217 @@
+#include "navigation_report.h"
+
+#include <cstdio>
+
+#include "evermap/core/text.h"
+#include "evermap/core/time.h"
+#include "evermap/vision/angles.h"
+
+namespace evermap::app {
+namespace {
+
+std::string Deg(const std::optional<double>& rad, int decimals = 2) {
+  return rad ? FormatFixed(vision::RadToDeg(*rad), decimals) : std::string();
+}
+
+nlohmann::json OrNull(const std::optional<double>& rad) {
+  return rad ? nlohmann::json(vision::RadToDeg(*rad)) : nlohmann::json();
+}
+
+nlohmann::json MeasurementJson(const std::optional<navigation::NodeMeasurement>& m) {
+  if (!m) return nlohmann::json();
+  return {{"node", m->node},
+          {"similarity", m->similarity},
+          {"status", std::string(vision::PoseStatusName(m->status))},
+          {"theta_deg", OrNull(m->theta_rad)},
+          {"to_centre_deg", OrNull(m->to_centre_rad)},
+          {"passed", m->passed ? nlohmann::json(*m->passed) : nlohmann::json()}};
+}
+
+nlohmann::json SampleJson(const navigation::GuideSample& s, const navigation::Route& route) {
+  nlohmann::json j = {{"stamp", FormatIsoUtc(s.stamp)},
+                      {"state", navigation::GuideStateName(s.state)},
+                      {"leg", s.leg},
+                      {"advanced", s.advanced},
+                      {"travelled_m", s.travelled_m}};
+  if (s.localised_node) {
+    j["localised_node"] = *s.localised_node;
+    j["localised_similarity"] = s.localised_similarity;
+  }
+  if (s.current) {
+    j["k"] = MeasurementJson(s.current);
+    j["j"] = MeasurementJson(s.next);
+    j["heading_status"] = navigation::HeadingStatusName(s.heading.status);
+    j["weight_k"] = s.heading.weight_current;
+    j["theta_r_deg"] = vision::RadToDeg(s.heading.theta_rad);
+    j["correction_deg"] = vision::RadToDeg(s.correction_rad);
+    j["desired_deg"] = vision::RadToDeg(s.desired_rad);
+  }
+  if (!s.reason.empty()) j["reason"] = s.reason;
+  (void)route;
+  return j;
+}
+
+}  // namespace
+
+std::string TrajectoryCsv(const eval::SimNavigationRun& run) {
+  std::string csv = "time_s,x,y,yaw_deg,odo_x,odo_y,odo_yaw_deg,avoiding\n";
+  for (const eval::DrivenSample& d : run.trajectory) {
+    csv += FormatFixed(d.time_s, 2) + "," + FormatFixed(d.truth.x(), 4) + "," + FormatFixed(d.truth.y(), 4) + "," +
+           FormatFixed(vision::RadToDeg(d.truth.z()), 2) + "," + FormatFixed(d.odometry.x, 4) + "," +
+           FormatFixed(d.odometry.y, 4) + "," + FormatFixed(vision::RadToDeg(d.odometry.yaw), 2) + "," +
+           (d.avoiding ? "1" : "0") + "\n";
+  }
+  return csv;
+}
+
+std::vector<exporting::PlanPath> RunPlanPaths(const eval::SimNavigationRun& run, const eval::TaughtPath& taught) {
+  exporting::PlanPath teach, driven, odometry;
+  for (const Pose2D& p : taught.poses) teach.points.emplace_back(p.x, p.y);
+  teach.rgb = {120, 120, 120};
+  teach.thickness = 4;
+  teach.label = "taught path (true)";
+  teach.mark_end = false;
+  for (const eval::DrivenSample& d : run.trajectory) {
+    driven.points.emplace_back(d.truth.x(), d.truth.y());
+    odometry.points.emplace_back(d.odometry.x, d.odometry.y);
+  }
+  driven.rgb = {220, 30, 30};
+  driven.label = "driven (true)";
+  odometry.rgb = {40, 90, 220};
+  odometry.thickness = 1;
+  odometry.label = "driven (odometry)";
+  return {teach, odometry, driven};
+}
+
+nlohmann::json RunJson(const eval::SimNavigationRun& run, const eval::SimNavigationRequest& request,
+                       const sim::World& world, const map::HybridMap& map, const std::string& map_path, const std::string& taught_path) {
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const navigation::NodeScore& n : run.metrics.nodes) {
+    nodes.push_back({{"node", n.node},
+                     {"reached", n.reached},
+                     {"similarity", n.best_similarity},
+                     {"mean_similarity", n.mean_similarity},
+                     {"panoramas", n.panoramas}});
+  }
+  nlohmann::json collisions = nlohmann::json::array();
+  for (const sim::Collision& c : run.collisions) {
+    collisions.push_back(
+        {{"time_s", c.time_s}, {"x", c.pose.x()}, {"y", c.pose.y()}, {"object", world.ObjectName(c.object_id)}});
+  }
+  nlohmann::json samples = nlohmann::json::array();
+  for (const navigation::GuideSample& s : run.samples) samples.push_back(SampleJson(s, request.route));
+  return {{"map", map_path},
+          {"map_nodes", map.nodes.size()},
+          {"route", navigation::RouteText(request.route)},
+          {"mode", map::ViewModeName(request.mode)},
+          {"avoid", run.strategy},
+          {"start", FormatIsoUtc(request.start)},
+          {"start_pose", {request.start_pose.x(), request.start_pose.y(), vision::RadToDeg(request.start_pose.z())}},
+          {"seed", request.seed},
+          {"taught", taught_path},
+          {"scored", "true trajectory against the teach run's true path"},
+          {"outcome", navigation::RunOutcomeName(run.outcome)},
+          {"reason", run.reason},
+          {"reached_goal", run.reached_goal},
+          {"goal_distance_m", run.goal_distance_m},
+          {"collisions", run.metrics.collisions},
+          {"collision_list", collisions},
+          {"avoidance_manoeuvres", run.metrics.avoidance_manoeuvres},
+          {"length_m", run.metrics.length_m},
+          {"bending_energy", run.metrics.bending_energy},
+          {"lateral_mean_m", run.metrics.lateral_mean_m},
+          {"lateral_max_m", run.metrics.lateral_max_m},
+          {"duration_s", run.metrics.duration_s},
+          {"nodes_reached", run.metrics.nodes_reached},
+          {"path_similarity_mean", run.metrics.path_similarity_mean},
+          {"panoramas", run.panoramas},
+          {"nodes", nodes},
+          {"samples", samples}};
+}
+
+std::string RunText(const eval::SimNavigationRun& run, const eval::SimNavigationRequest& request) {
+  const navigation::RunMetrics& m = run.metrics;
+  char line[512];
+  std::string out;
+  std::snprintf(line, sizeof(line), "route %s, %s views, %s avoidance: %s%s%s\n",
+                navigation::RouteText(request.route).c_str(), std::string(map::ViewModeName(request.mode)).c_str(),
+                run.strategy.c_str(), navigation::RunOutcomeName(run.outcome), run.reason.empty() ? "" : " - ",
+                run.reason.c_str());
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "  reached goal %s (%.2f m from the last node), %zu/%zu nodes, %.1f s, %d collision(s), "
+                "%d avoidance manoeuvre(s)\n",
+                run.reached_goal ? "yes" : "no", run.goal_distance_m, m.nodes_reached, request.route.nodes.size(),
+                m.duration_s, m.collisions, m.avoidance_manoeuvres);
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "  length %.2f m, bending energy %.4f 1/m^2, lateral deviation mean %.3f m, max %.3f m (true path)\n",
+                m.length_m, m.bending_energy, m.lateral_mean_m, m.lateral_max_m);
+  out += line;
+  out += "  node similarity (best view):";
+  for (const navigation::NodeScore& n : m.nodes) out += " " + std::to_string(n.node) + ":" + std::to_string(n.best_similarity);
+  out += "\n";
+  return out;
+}
+
+std::string HeadingCsv(const std::vector<navigation::GuideSample>& samples, const navigation::Route& route) {
+  std::string csv =
+      "stamp,state,leg,k,j,s_k,s_j,theta_k_deg,theta_j_deg,heading_status,w_k,theta_r_deg,correction_deg,"
+      "desired_deg,desired_odom_deg,travelled_m,advanced\n";
+  for (const navigation::GuideSample& s : samples) {
+    csv += FormatIsoUtc(s.stamp) + "," + navigation::GuideStateName(s.state) + "," + std::to_string(s.leg) + ",";
+    if (s.current) {
+      csv += std::to_string(route.nodes[s.leg]) + "," + std::to_string(route.nodes[s.leg + 1]) + "," +
+             std::to_string(s.current->similarity) + "," + std::to_string(s.next->similarity) + "," +
+             Deg(s.current->theta_rad) + "," + Deg(s.next->theta_rad) + "," +
+             navigation::HeadingStatusName(s.heading.status) + "," + FormatFixed(s.heading.weight_current, 3) + "," +
+             FormatFixed(vision::RadToDeg(s.heading.theta_rad), 2) + "," +
+             FormatFixed(vision::RadToDeg(s.correction_rad), 2) + "," + FormatFixed(vision::RadToDeg(s.desired_rad), 2) +
+             "," + FormatFixed(vision::RadToDeg(s.desired_odom_rad), 2);
+    } else {
+      csv += ",,,,,,,,,,,";
+    }
+    csv += "," + FormatFixed(s.travelled_m, 3) + "," + (s.advanced ? "1" : "0") + "\n";
+  }
+  return csv;
+}
+
+nlohmann::json HeadingJson(const std::vector<navigation::GuideSample>& samples, const navigation::RouteGuide& guide,
+                           const std::string& map_path, const std::string& rawlog_path, map::ViewMode mode) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const navigation::GuideSample& s : samples) rows.push_back(SampleJson(s, guide.route()));
+  return {{"map", map_path},
+          {"rawlog", rawlog_path},
+          {"route", navigation::RouteText(guide.route())},
+          {"mode", map::ViewModeName(mode)},
+          {"state", navigation::GuideStateName(guide.state())},
+          {"nodes_reached", guide.nodes_reached()},
+          {"samples", rows}};
+}
+
+std::string HeadingText(const std::vector<navigation::GuideSample>& samples, const navigation::RouteGuide& guide,
+                        size_t panoramas) {
+  std::string out = "time                      leg   k   j   S_k   S_j  theta_k  theta_j  theta_r  corr  status\n";
+  char line[256];
+  const navigation::Route& route = guide.route();
+  for (const navigation::GuideSample& s : samples) {
+    if (!s.current) {
+      std::snprintf(line, sizeof(line), "%s  %s\n", FormatIsoUtc(s.stamp).c_str(), navigation::GuideStateName(s.state));
+    } else {
+      std::snprintf(line, sizeof(line), "%s  %3zu %3u %3u %5u %5u %8s %8s %8.1f %5.1f  %s%s\n",
+                    FormatIsoUtc(s.stamp).c_str(), s.leg, route.nodes[s.leg], route.nodes[s.leg + 1],
+                    s.current->similarity, s.next->similarity, Deg(s.current->theta_rad, 1).c_str(),
+                    Deg(s.next->theta_rad, 1).c_str(), vision::RadToDeg(s.heading.theta_rad),
+                    vision::RadToDeg(s.correction_rad), navigation::HeadingStatusName(s.heading.status),
+                    s.advanced ? " (passed a node)" : "");
+    }
+    out += line;
+  }
+  std::snprintf(line, sizeof(line), "%zu of %zu panoramas guided; route %s: %s, %zu/%zu nodes reached\n",
+                samples.size(), panoramas, navigation::RouteText(route).c_str(), navigation::GuideStateName(guide.state()),
+                guide.nodes_reached(), route.nodes.size());
+  out += line;
+  return out;
+}
+
+}  // namespace evermap::app
