@@ -9,6 +9,13 @@
 namespace evermap::app {
 namespace {
 
+// The heading's status while following; otherwise the guide's state (the
+// panorama that arrived carries no new heading).
+const char* StatusOf(const navigation::GuideSample& s) {
+  return s.state == navigation::GuideState::kFollowing ? navigation::HeadingStatusName(s.heading.status)
+                                                       : navigation::GuideStateName(s.state);
+}
+
 std::string Deg(const std::optional<double>& rad, int decimals = 2) {
   return rad ? FormatFixed(vision::RadToDeg(*rad), decimals) : std::string();
 }
@@ -40,7 +47,7 @@ nlohmann::json SampleJson(const navigation::GuideSample& s, const navigation::Ro
   if (s.current) {
     j["k"] = MeasurementJson(s.current);
     j["j"] = MeasurementJson(s.next);
-    j["heading_status"] = navigation::HeadingStatusName(s.heading.status);
+    j["heading_status"] = StatusOf(s);
     j["weight_k"] = s.heading.weight_current;
     j["theta_r_deg"] = vision::RadToDeg(s.heading.theta_rad);
     j["correction_deg"] = vision::RadToDeg(s.correction_rad);
@@ -164,7 +171,7 @@ std::string HeadingCsv(const std::vector<navigation::GuideSample>& samples, cons
       csv += std::to_string(route.nodes[s.leg]) + "," + std::to_string(route.nodes[s.leg + 1]) + "," +
              std::to_string(s.current->similarity) + "," + std::to_string(s.next->similarity) + "," +
              Deg(s.current->theta_rad) + "," + Deg(s.next->theta_rad) + "," +
-             navigation::HeadingStatusName(s.heading.status) + "," + FormatFixed(s.heading.weight_current, 3) + "," +
+             StatusOf(s) + "," + FormatFixed(s.heading.weight_current, 3) + "," +
              FormatFixed(vision::RadToDeg(s.heading.theta_rad), 2) + "," +
              FormatFixed(vision::RadToDeg(s.correction_rad), 2) + "," + FormatFixed(vision::RadToDeg(s.desired_rad), 2) +
              "," + FormatFixed(vision::RadToDeg(s.desired_odom_rad), 2);
@@ -202,7 +209,7 @@ std::string HeadingText(const std::vector<navigation::GuideSample>& samples, con
                     FormatIsoUtc(s.stamp).c_str(), s.leg, route.nodes[s.leg], route.nodes[s.leg + 1],
                     s.current->similarity, s.next->similarity, Deg(s.current->theta_rad, 1).c_str(),
                     Deg(s.next->theta_rad, 1).c_str(), vision::RadToDeg(s.heading.theta_rad),
-                    vision::RadToDeg(s.correction_rad), navigation::HeadingStatusName(s.heading.status),
+                    vision::RadToDeg(s.correction_rad), StatusOf(s),
                     s.advanced ? " (passed a node)" : "");
     }
     out += line;

@@ -3,7 +3,9 @@
 # the shipped data. Main job: the hybrid map with adaptive spherical views -
 # teach a 10-node map from rawlogs/teach.rawlog, apply the day-2 and day-29
 # route runs as daily updates ("sleep"), localise the day-29 panoramas with
-# the static and the adaptive views, export the map (PNG, .3Dscene, JSON).
+# the static and the adaptive views, export the map (PNG, .3Dscene, JSON),
+# then drive the route 0..9 closed loop by visual heading in the simulated
+# office with each kind of view (and the open-loop heading of the run).
 # Then: `evermap rawlog info` on every rawlog in rawlogs/; a FreMEn model of
 # the real office door (train on a week, predict the next two days); the
 # simulated office (floor plan, 3D scene, panoramas on a Tuesday morning and
@@ -53,6 +55,18 @@ done
 echo "(after two updates the day's new features are still in STM: with n = 3 STM stages they reach"
 echo " the LTM on the 4th update; tests/map/test_pipeline_sim.cpp runs 10 days)"
 log "map: $map (bundle), $out/map_build.json, $out/localise_day29_*.csv, $out/office_map.*"
+
+# ---- visual teach & repeat: the route driven closed loop by visual heading --
+for mode in static adaptive; do
+  echo
+  "$evermap" navigate --map "$map" --route 0..9 --sim "$EVERMAP_ROOT/ini/worlds/office.ini" \
+    --start 2026-12-01T10:00 --mode "$mode" --ini "$map_ini" --sim-ini "$EVERMAP_ROOT/ini/sim.ini" \
+    --navigation-ini "$EVERMAP_ROOT/ini/navigation.ini" --taught "$EVERMAP_ROOT/rawlogs/teach.rawlog" \
+    --csv "$out/navigate_$mode.csv" --png "$out/navigate_$mode.png" --record "$out/navigate_$mode.rawlog"
+done
+"$evermap" heading --map "$map" --rawlog "$out/navigate_adaptive.rawlog" --route 0..9 --ini "$map_ini" \
+  --navigation-ini "$EVERMAP_ROOT/ini/navigation.ini" --csv "$out/heading_adaptive.csv" | tail -n 2
+log "navigation: $out/navigate_{static,adaptive}.{png,csv,rawlog}, $out/heading_adaptive.csv"
 for rawlog in "$EVERMAP_ROOT"/rawlogs/*.rawlog; do
   name=$(basename "$rawlog" .rawlog)
   echo
