@@ -156,19 +156,21 @@ void RunHeading(const HeadingArgs& a, AppContext& ctx) {
   io::RawlogSource source = OpenRawlog(a.rawlog);
   const map::KeyframeRead read = ReadKeyframes(source, a.label, camera, map_config.features, true, ctx);
   std::vector<navigation::GuideSample> samples;
+  std::vector<navigation::Point2> odometry;
   ProgressLine progress("heading", read.keyframes.size(), ctx.ShowProgress(), " panoramas");
   for (size_t i = 0; i < read.keyframes.size(); ++i) {
     const map::Keyframe& k = read.keyframes[i];
     samples.push_back(guide.Update(k.stamp, k.odometry, k.view));
+    odometry.push_back({k.odometry.x, k.odometry.y});
     progress.Update(i + 1);
     if (guide.state() == navigation::GuideState::kArrived || guide.state() == navigation::GuideState::kLost) break;
   }
   progress.Finish();
   if (!a.csv.empty()) WriteFileAtomically(a.csv, HeadingCsv(samples, guide.route()));
   if (a.json) {
-    std::cout << HeadingJson(samples, guide, a.map, a.rawlog.path, mode).dump(2) << "\n";
+    std::cout << HeadingJson(samples, guide, odometry, a.map, a.rawlog.path, mode).dump(2) << "\n";
   } else {
-    std::cout << HeadingText(samples, guide, read.keyframes.size());
+    std::cout << HeadingText(samples, guide, odometry, read.keyframes.size());
     if (!a.csv.empty()) std::cout << "CSV: " << a.csv << "\n";
   }
 }

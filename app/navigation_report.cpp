@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "evermap/core/text.h"
+#include "evermap/navigation/run_metrics.h"
 #include "evermap/core/time.h"
 #include "evermap/vision/angles.h"
 
@@ -184,10 +185,23 @@ std::string HeadingCsv(const std::vector<navigation::GuideSample>& samples, cons
 }
 
 nlohmann::json HeadingJson(const std::vector<navigation::GuideSample>& samples, const navigation::RouteGuide& guide,
-                           const std::string& map_path, const std::string& rawlog_path, map::ViewMode mode) {
+                           const std::vector<navigation::Point2>& odometry, const std::string& map_path,
+                           const std::string& rawlog_path, map::ViewMode mode) {
   nlohmann::json rows = nlohmann::json::array();
   for (const navigation::GuideSample& s : samples) rows.push_back(SampleJson(s, guide.route()));
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const navigation::NodeScore& n : navigation::ScoreNodes(guide.route(), samples, guide.nodes_reached())) {
+    nodes.push_back({{"node", n.node},
+                     {"reached", n.reached},
+                     {"similarity", n.best_similarity},
+                     {"mean_similarity", n.mean_similarity},
+                     {"panoramas", n.panoramas}});
+  }
   return {{"map", map_path},
+          {"scored", "odometry at the guided panoramas"},
+          {"length_m", navigation::TrajectoryLength(odometry)},
+          {"bending_energy", navigation::BendingEnergy(odometry)},
+          {"nodes", nodes},
           {"rawlog", rawlog_path},
           {"route", navigation::RouteText(guide.route())},
           {"mode", map::ViewModeName(mode)},
@@ -197,7 +211,7 @@ nlohmann::json HeadingJson(const std::vector<navigation::GuideSample>& samples, 
 }
 
 std::string HeadingText(const std::vector<navigation::GuideSample>& samples, const navigation::RouteGuide& guide,
-                        size_t panoramas) {
+                        const std::vector<navigation::Point2>& odometry, size_t panoramas) {
   std::string out = "time                      leg   k   j   S_k   S_j  theta_k  theta_j  theta_r  corr  status\n";
   char line[256];
   const navigation::Route& route = guide.route();
@@ -217,6 +231,9 @@ std::string HeadingText(const std::vector<navigation::GuideSample>& samples, con
   std::snprintf(line, sizeof(line), "%zu of %zu panoramas guided; route %s: %s, %zu/%zu nodes reached\n",
                 samples.size(), panoramas, navigation::RouteText(route).c_str(), navigation::GuideStateName(guide.state()),
                 guide.nodes_reached(), route.nodes.size());
+  out += line;
+  std::snprintf(line, sizeof(line), "odometry over the guided panoramas: length %.2f m, bending energy %.4f 1/m^2\n",
+                navigation::TrajectoryLength(odometry), navigation::BendingEnergy(odometry));
   out += line;
   return out;
 }

@@ -25,9 +25,12 @@ std::string RunText(const eval::SimNavigationRun& run, const eval::SimNavigation
 // stamp,state,leg,k,j,s_k,s_j,theta_k_deg,theta_j_deg,heading_status,w_k,theta_r_deg,correction_deg,
 // desired_deg,desired_odom_deg,travelled_m,advanced
 std::string HeadingCsv(const std::vector<navigation::GuideSample>& samples, const navigation::Route& route);
+// `odometry`: the run's odometry positions at the guided panoramas, scored
+// as a real robot can score itself (length, bending energy; no ground truth).
 nlohmann::json HeadingJson(const std::vector<navigation::GuideSample>& samples, const navigation::RouteGuide& guide,
-                           const std::string& map_path, const std::string& rawlog_path, map::ViewMode mode);
+                           const std::vector<navigation::Point2>& odometry, const std::string& map_path,
+                           const std::string& rawlog_path, map::ViewMode mode);
 std::string HeadingText(const std::vector<navigation::GuideSample>& samples, const navigation::RouteGuide& guide,
-                        size_t panoramas);
+                        const std::vector<navigation::Point2>& odometry, size_t panoramas);
 
 }  // namespace evermap::app

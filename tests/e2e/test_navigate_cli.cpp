@@ -82,6 +82,8 @@ TEST_F(NavigateCli, ShortRunWritesEveryOutputAndItsRawlogFeedsTheMap) {
   const auto h = nlohmann::json::parse(heading.out);
   EXPECT_EQ(h["state"], "arrived");
   EXPECT_EQ(h["nodes_reached"], 4);
+  // Scored on the run's own odometry, it drove about what the simulator measured.
+  EXPECT_NEAR(h["length_m"].get<double>(), j["length_m"].get<double>(), 0.5);
   EXPECT_GE(h["samples"].size(), 10u);
 }
 

@@ -46,6 +46,15 @@ TEST(Route, EdgeLengthsAreGraphDistances) {
   EXPECT_DOUBLE_EQ(r.edge_length_m[2], std::hypot(10.0, 3.0));
 }
 
+TEST(Route, LegsAgainstTheTaughtDirectionAreReversed) {
+  // Every node faces +x (yaw 0), as if taught driving from 0 to 5.
+  const map::HybridMap m = Map();
+  EXPECT_EQ(ParseRoute("0..3", m).leg_reversed, (std::vector<bool>{false, false, false}));
+  EXPECT_EQ(ParseRoute("3..1", m).leg_reversed, (std::vector<bool>{true, true}));
+  // 4 -> 5 bends 56 deg left of node 4's heading (still forward); 5 -> 0 runs back.
+  EXPECT_EQ(ParseRoute("4,5,0", m).leg_reversed, (std::vector<bool>{false, true}));
+}
+
 TEST(Route, TextRoundTrips) {
   const map::HybridMap m = Map();
   for (const char* text : {"0..5", "3,4", "0..2,4,5", "5,3,1"}) {

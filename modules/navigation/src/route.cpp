@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <numbers>
 
+#include "evermap/core/angles.h"
 #include "evermap/core/error.h"
 #include "evermap/core/text.h"
 
@@ -68,6 +70,8 @@ Route ParseRoute(std::string_view text, const map::HybridMap& map) {
     const Pose2D& a = map.graph.poses.at(route.nodes[i]);
     const Pose2D& b = map.graph.poses.at(route.nodes[i + 1]);
     route.edge_length_m.push_back(Distance(a, b));
+    const double bearing = std::atan2(b.y - a.y, b.x - a.x);
+    route.leg_reversed.push_back(std::abs(WrapToPi(bearing - a.yaw)) > 0.5 * std::numbers::pi);
   }
   return route;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "evermap/core/angles.h"
 #include "evermap/core/error.h"
@@ -87,9 +88,14 @@ bool RouteGuide::approaching_goal() const {
          travelled_m_ >= options_.pass_min_fraction * route_.edge_length_m[leg_];
 }
 
-NodeMeasurement RouteGuide::Measure(size_t route_index, const vision::SphericalView& view) const {
-  return MeasureNode(route_.nodes[route_index], localiser_.reference(reference_index_[route_index]), view,
-                     matching_, pose_, options_.seed);
+NodeMeasurement RouteGuide::Measure(size_t route_index, size_t leg, const vision::SphericalView& view) const {
+  NodeMeasurement m = MeasureNode(route_.nodes[route_index], localiser_.reference(reference_index_[route_index]),
+                                  view, matching_, pose_, options_.seed);
+  if (route_.leg_reversed[leg]) {
+    if (m.theta_rad) m.theta_rad = WrapToPi(*m.theta_rad + std::numbers::pi);
+    if (m.passed) m.passed = !*m.passed;
+  }
+  return m;
 }
 
 GuideSample RouteGuide::Update(Ticks stamp, const Pose2D& odometry, const vision::SphericalView& view) {
@@ -127,8 +133,8 @@ void RouteGuide::Follow(GuideSample& s, const Pose2D& odometry, const vision::Sp
   if (last_odometry_) travelled_m_ += Distance(*last_odometry_, odometry);
   last_odometry_ = odometry;
 
-  s.current = Measure(leg_, view);
-  s.next = Measure(leg_ + 1, view);
+  s.current = Measure(leg_, leg_, view);
+  s.next = Measure(leg_ + 1, leg_, view);
   const double edge = route_.edge_length_m[leg_];
   const bool last_leg = leg_ + 2 == route_.nodes.size();
 
@@ -150,8 +156,8 @@ void RouteGuide::Follow(GuideSample& s, const Pose2D& odometry, const vision::Sp
       return;
     }
     ++leg_;
-    s.current = s.next;
-    s.next = Measure(leg_ + 1, view);
+    s.current = route_.leg_reversed[leg_] == route_.leg_reversed[leg_ - 1] ? *s.next : Measure(leg_, leg_, view);
+    s.next = Measure(leg_ + 1, leg_, view);
   }
 
   s.heading = filter_.Update(TicksToSeconds(s.stamp - *first_stamp_),

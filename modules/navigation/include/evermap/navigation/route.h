@@ -7,7 +7,11 @@
 //               again (the route closes on itself)
 // Every node must exist in the map, consecutive nodes must differ and a
 // route has at least two nodes. The edge lengths (for node progression)
-// are the distances between the nodes' poses in the map's pose graph.
+// are the distances between the nodes' poses in the map's pose graph. A leg
+// k -> j is reversed when it runs against the direction the route was taught
+// in: the bearing from k to j (map frame) is more than 90 deg from node k's
+// reference heading (e.g. every leg of "9..0"; the loop's closing leg 9 -> 0
+// is not).
 #pragma once
 
 #include <string>
@@ -21,6 +25,7 @@ namespace evermap::navigation {
 struct Route {
   std::vector<map::NodeId> nodes;   // driving order, >= 2
   std::vector<double> edge_length_m;  // edge_length_m[i]: nodes[i] -> nodes[i+1]
+  std::vector<bool> leg_reversed;     // leg_reversed[i]: nodes[i] -> nodes[i+1] runs against the teach direction
   bool closed() const { return nodes.size() > 2 && nodes.front() == nodes.back(); }
 };
 

@@ -37,6 +37,9 @@
 //    node rather than a camera period or two beyond it; the navigator also
 //    slows down for it, approaching_goal()), or by the same odometry
 //    fallback: kArrived.
+// 5. Reversed legs (route.h: driving against the taught direction): the
+//    nodes' orientations are turned by 180 deg (theta + pi) and "passed j"
+//    means behind j along its reference heading (t.x < 0).
 // The guide reads no ground truth: views, odometry and the map only.
 #pragma once
 
@@ -116,7 +119,8 @@ class RouteGuide {
   bool approaching_goal() const;
 
  private:
-  NodeMeasurement Measure(size_t route_index, const vision::SphericalView& view) const;
+  // Node `route_index` measured for travel along leg `leg`'s direction.
+  NodeMeasurement Measure(size_t route_index, size_t leg, const vision::SphericalView& view) const;
   void Localise(GuideSample& s, const vision::SphericalView& view);
   void Follow(GuideSample& s, const Pose2D& odometry, const vision::SphericalView& view);
 
