@@ -1,6 +1,7 @@
 evermap_add_executable(evermap_cli OUTPUT_NAME evermap
   SOURCES
     app_context.cpp
+    experiment_command.cpp
     localise_command.cpp
     main.cpp
     map_command.cpp

@@ -36,5 +36,6 @@ void AddMapCommands(CLI::App& root, AppContext& ctx);
 void AddLocaliseCommands(CLI::App& root, AppContext& ctx);
 void AddTemporalCommands(CLI::App& root, AppContext& ctx);
 void AddNavigationCommands(CLI::App& root, AppContext& ctx);  // navigate, heading
+void AddExperimentCommands(CLI::App& root, AppContext& ctx);  // experiment episodic
 
 }  // namespace evermap::app

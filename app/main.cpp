@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   evermap::app::AddLocaliseCommands(root, ctx);
   evermap::app::AddTemporalCommands(root, ctx);
   evermap::app::AddNavigationCommands(root, ctx);
+  evermap::app::AddExperimentCommands(root, ctx);
 
   try {
     root.parse(argc, argv);

@@ -4,13 +4,21 @@
 # later, the experiment runners.
 evermap_add_module(eval
   SOURCES
+    src/episodic_experiment.cpp
+    src/episodic_plots.cpp
+    src/episodic_report.cpp
+    src/episodic_schedule.cpp
+    src/episodic_summary.cpp
+    src/episodic_tables.cpp
     src/order_evaluation.cpp
     src/place_labels.cpp
+    src/run_capture.cpp
     src/sim_navigation.cpp
     src/taught_path.cpp
     src/temporal_localisation.cpp
   PUBLIC_DEPS
     evermap::core
+    evermap::export
     evermap::io
     evermap::map
     evermap::navigation
@@ -19,4 +27,6 @@ evermap_add_module(eval
     evermap::temporal
   PRIVATE_DEPS
     mrpt::obs
+    nlohmann_json::nlohmann_json
+    Threads::Threads
 )

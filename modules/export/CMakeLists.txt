@@ -18,6 +18,9 @@ evermap_add_module(export
     src/map_export_options.cpp
     src/map_json_export.cpp
     src/map_png_export.cpp
+    src/plot.cpp
+    src/plot_layout.cpp
+    src/plot_ticks.cpp
     src/temporal_bt_export.cpp
     src/temporal_png_export.cpp
     src/world_plan_export.cpp

@@ -1,6 +1,7 @@
 evermap_add_test(e2e
   SOURCES
     test_cli.cpp
+    test_experiment_cli.cpp
     test_map_cli.cpp
     test_navigate_cli.cpp
     test_rawlog_info_cli.cpp
@@ -9,7 +10,7 @@ evermap_add_test(e2e
     test_temporal_cli.cpp
     test_vision_cli.cpp
   DEPS evermap::test_support evermap::test_panoramas nlohmann_json::nlohmann_json
-    evermap::vision opencv_core opencv_imgproc opencv_imgcodecs mrpt::opengl
+    evermap::vision evermap::io opencv_core opencv_imgproc opencv_imgcodecs mrpt::opengl mrpt::obs
   LABELS e2e)
 add_dependencies(test_e2e evermap_cli)
 # test_temporal_cli.cpp loads a .3Dscene back, instantiating MRPT opengl code

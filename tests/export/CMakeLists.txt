@@ -4,6 +4,7 @@ evermap_add_test(export
   SOURCES
     test_feature_drawing.cpp
     test_map_export.cpp
+    test_plot.cpp
     test_temporal_export.cpp
     test_world_export.cpp
   DEPS evermap::export evermap::test_support evermap::test_store_fixtures evermap::test_synthetic_place

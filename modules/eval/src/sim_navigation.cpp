@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 #include <mrpt/obs/CObservationImage.h>
 
@@ -43,7 +44,12 @@ SimNavigationRun RunSimNavigation(const sim::World& world, const sim::RigOptions
   SimNavigationRun run;
   sim::SimRobot robot(rig.robot, rig.odometry, request.start_pose, StreamSeed(request.seed, 0));
   sim::Environment environment(world, rig.robot.height_m);
-  sim::SimNavInterface interface(robot, environment, rig, request.start, StreamSeed(request.seed, 1));
+  if (!request.drive_mrpt_clock && request.avoid == navigation::AvoidStrategy::kPtg) {
+    throw std::invalid_argument("RunSimNavigation: the PTG strategy needs the MRPT clock driven");
+  }
+  sim::SimNavInterface interface(robot, environment, rig, request.start, StreamSeed(request.seed, 1),
+                                 request.drive_mrpt_clock ? sim::SimNavInterface::ClockUse::kDriveMrptClock
+                                                          : sim::SimNavInterface::ClockUse::kOwn);
   std::mt19937_64 record_rng(StreamSeed(request.seed, 2));
   std::optional<sim::DriveLog> log;
   if (record) log.emplace(rig, record_options, *record, record_rng);

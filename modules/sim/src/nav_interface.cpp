@@ -11,25 +11,29 @@
 namespace evermap::sim {
 
 SimNavInterface::SimNavInterface(SimRobot& robot, Environment& environment, const RigOptions& rig, Ticks start,
-                                 std::uint64_t seed)
+                                 std::uint64_t seed, ClockUse clock)
     : robot_(robot),
       environment_(environment),
       rig_(rig),
       start_(start),
       rng_(seed),
+      clock_(clock),
       previous_clock_(mrpt::Clock::getActiveClock()) {
+  if (clock_ != ClockUse::kDriveMrptClock) return;
   // Set the time before switching, as MRPT recommends.
   mrpt::Clock::setSimulatedTime(detail::ToTimePoint(now()));
   mrpt::Clock::setActiveClock(mrpt::Clock::Source::Simulated);
 }
 
-SimNavInterface::~SimNavInterface() { mrpt::Clock::setActiveClock(previous_clock_); }
+SimNavInterface::~SimNavInterface() {
+  if (clock_ == ClockUse::kDriveMrptClock) mrpt::Clock::setActiveClock(previous_clock_);
+}
 
 Ticks SimNavInterface::now() const { return start_ + SecondsToTicks(robot_.time_s()); }
 
 std::optional<Collision> SimNavInterface::Step() {
   auto collision = robot_.Step(environment_.ObstaclesAt(now()));
-  mrpt::Clock::setSimulatedTime(detail::ToTimePoint(now()));
+  if (clock_ == ClockUse::kDriveMrptClock) mrpt::Clock::setSimulatedTime(detail::ToTimePoint(now()));
   if (collision) collisions_.push_back(*collision);
   return collision;
 }

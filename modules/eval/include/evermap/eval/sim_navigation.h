@@ -49,6 +49,10 @@ struct SimNavigationRequest {
   sim::Pose2 start_pose = sim::Pose2::Zero();  // true pose
   uint64_t seed = 1;        // odometry and sensor noise
   double goal_radius_m = 0.3;
+  // Drive MRPT's process-wide simulated clock (sim/nav_interface.h). Only
+  // runs with the paper strategy may turn it off, e.g. to run in parallel
+  // threads; the PTG strategy (MRPT's navigator) needs it.
+  bool drive_mrpt_clock = true;
 };
 
 // A true start pose near `node` (uniform in a disc of max_offset_m, yaw

@@ -27,10 +27,17 @@ namespace evermap::sim {
 
 class SimNavInterface : public mrpt::nav::CRobot2NavInterface {
  public:
+  // Whether the interface drives MRPT's process-wide clock (above). kOwn
+  // leaves it alone: the interface's own timestamps still run on simulated
+  // time, so several robots can run in parallel threads as long as nothing
+  // in their control loop reads mrpt::Clock::now() (evermap's navigator and
+  // its paper strategy do not; MRPT's reactive navigators do).
+  enum class ClockUse { kDriveMrptClock, kOwn };
+
   // `start` is the wall-clock time of simulated t = 0. Both references must
   // outlive the interface.
   SimNavInterface(SimRobot& robot, Environment& environment, const RigOptions& rig, Ticks start,
-                  std::uint64_t seed);
+                  std::uint64_t seed, ClockUse clock = ClockUse::kDriveMrptClock);
   ~SimNavInterface() override;
   SimNavInterface(const SimNavInterface&) = delete;
   SimNavInterface& operator=(const SimNavInterface&) = delete;
@@ -66,6 +73,7 @@ class SimNavInterface : public mrpt::nav::CRobot2NavInterface {
   std::mt19937_64 rng_;
   double navigation_start_s_ = 0.0;
   std::vector<Collision> collisions_;
+  ClockUse clock_;
   mrpt::Clock::Source previous_clock_;
 };
 
