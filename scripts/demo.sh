@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
-# Sets up what is missing, builds evermap, and runs the current main jobs on
-# the shipped data. Main job: the hybrid map with adaptive spherical views -
-# teach a 10-node map from rawlogs/teach.rawlog, apply the day-2 and day-29
-# route runs as daily updates ("sleep"), localise the day-29 panoramas with
-# the static and the adaptive views, export the map (PNG, .3Dscene, JSON),
-# then drive the route 0..9 closed loop by visual heading in the simulated
-# office with each kind of view (and the open-loop heading of the run).
-# Then: `evermap rawlog info` on every rawlog in rawlogs/; a FreMEn model of
-# the real office door (train on a week, predict the next two days); the
-# simulated office (floor plan, 3D scene, panoramas on a Tuesday morning and
-# a Tuesday night, a short patrol rawlog); and relative pose between two
-# rendered panoramas. Text on the terminal; the map bundle, JSON reports,
-# CSV, models, PNGs, the .3Dscene files and the rawlog in out/demo/.
+# Sets up what is missing, builds evermap, and runs its main job on the
+# shipped defaults, then the rest of the demo.
+#
+# Main job: Dayoub et al.'s episodic navigation experiment in the simulated
+# office - a teach run builds the 10-node map, then two robots (static teach
+# views vs the adaptive STM/LTM memory, updated every night) drive the route
+# closed loop by visual heading 38 times over 8 weeks; the report
+# (report.md with plots, runs.csv, summary.json) goes to out/episodic/.
+#
+# Then, on the shipped rawlogs: teach a map from rawlogs/teach.rawlog, apply
+# the day-2 and day-29 route runs as daily updates, localise the day-29
+# panoramas with static and adaptive views, export the map (PNG, .3Dscene,
+# JSON), drive the route closed loop with each kind of view (and the
+# open-loop heading of the run); `evermap rawlog info` on every rawlog in
+# rawlogs/; a FreMEn model of the real office door (train on a week, predict
+# the next two days); the simulated office (floor plan, 3D scene, panoramas
+# on a Tuesday morning and a Tuesday night, a short patrol rawlog); and
+# relative pose between two rendered panoramas. Outputs in out/demo/.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
@@ -28,10 +33,19 @@ evermap_build_target() {
 evermap_build_target
 
 evermap="$dir/bin/evermap"
+
+# ---- main job: the episodic experiment (static vs adaptive map, 8 weeks) ----
+episodic="$EVERMAP_ROOT/out/episodic"
+echo
+"$evermap" experiment episodic --world "$EVERMAP_ROOT/ini/worlds/office.ini" --start 2026-11-02 \
+  --weeks 8 --runs 38 --ini "$EVERMAP_ROOT/ini/map.ini" --navigation-ini "$EVERMAP_ROOT/ini/navigation.ini" \
+  --sim-ini "$EVERMAP_ROOT/ini/sim.ini" -o "$episodic"
+log "episodic experiment: $episodic/report.md (runs.csv, summary.json, PNG plots)"
+
 out="$EVERMAP_ROOT/out/demo"
 mkdir -p "$out"
 
-# ---- main job: hybrid map with adaptive spherical views -------------------
+# ---- the hybrid map with adaptive spherical views on the shipped rawlogs ---
 map="$out/office.evmap"
 map_ini="$EVERMAP_ROOT/ini/map.ini"
 echo
