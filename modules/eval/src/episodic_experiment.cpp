@@ -33,9 +33,9 @@ std::string RunName(size_t index, Robot robot, Ticks start) {
   for (char& c : day) {
     if (c == ':') c = '-';
   }
-  char prefix[16];
-  std::snprintf(prefix, sizeof(prefix), "run%02zu", index + 1);
-  return std::string(prefix) + "_" + day + "_" + RobotName(robot);
+  const std::string number = std::to_string(index + 1);
+  return "run" + std::string(number.size() < 2 ? 2 - number.size() : 0, '0') + number + "_" + day + "_" +
+         RobotName(robot);
 }
 
 }  // namespace
@@ -110,6 +110,7 @@ EpisodicResult RunEpisodicExperiment(const sim::World& world, const sim::RigOpti
     request.seed = options.schedule.seed * 1000 + i + 1;
     request.start_pose = SeededStartPose(result.taught_path.nodes.at(result.route.nodes.front()), request.seed);
     request.drive_mrpt_clock = !parallel;
+    request.keep_keyframes = robot == Robot::kAdaptive;
     out.run = RunSimNavigation(world, rig, record_options, setup, result.taught_path, request, sink);
     if (progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
@@ -117,28 +118,29 @@ EpisodicResult RunEpisodicExperiment(const sim::World& world, const sim::RigOpti
     }
   };
 
-  auto static_robot = [&] {
+  // One robot's runs in schedule order; `after` (may be empty) runs after each.
+  auto robot_runs = [&](Robot robot, const map::HybridMap& m, const std::function<void(EpisodicRun&)>& after) {
     for (size_t i = 0; i < times.size(); ++i) {
-      std::unique_ptr<detail::RunCapture> capture;
+      const std::string name = RunName(i, robot, times[i]);
+      std::unique_ptr<detail::RunCapture> rawlog;
       if (!options.rawlog_dir.empty()) {
-        capture = std::make_unique<detail::RunCapture>(RunName(i, Robot::kStatic, times[i]),
-                                                       RawlogPath(options, RunName(i, Robot::kStatic, times[i]) + ".rawlog"));
+        rawlog = std::make_unique<detail::RunCapture>(name, RawlogPath(options, name + ".rawlog"), false);
       }
-      drive(Robot::kStatic, result.taught, i, capture.get());
-      if (capture) capture->Commit();
+      drive(robot, m, i, rawlog.get());
+      if (rawlog) rawlog->Commit();
+      if (after) after(result.runs[2 * i + (robot == Robot::kAdaptive ? 1 : 0)]);
     }
   };
+  auto static_robot = [&] { robot_runs(Robot::kStatic, result.taught, {}); };
   auto adaptive_robot = [&] {
     result.adaptive = result.taught;
-    for (size_t i = 0; i < times.size(); ++i) {
-      const std::string name = RunName(i, Robot::kAdaptive, times[i]);
-      detail::RunCapture capture(name, RawlogPath(options, name + ".rawlog"));
-      drive(Robot::kAdaptive, result.adaptive, i, &capture);
-      capture.Commit();
-      // The night after the run: the day's update from the robot's own views.
-      result.updates.push_back(
-          map::ApplyDailyUpdate(result.adaptive, map::ReadKeyframes(capture, keyframe_options).keyframes, pipeline));
-    }
+    robot_runs(Robot::kAdaptive, result.adaptive, [&](EpisodicRun& run) {
+      // The night after the run: the day's update from the robot's own views
+      // (the keyframes its navigator extracted).
+      result.updates.push_back(map::ApplyDailyUpdate(result.adaptive, run.run.keyframes, pipeline));
+      run.run.keyframes.clear();
+      run.run.keyframes.shrink_to_fit();
+    });
   };
 
   if (parallel) {

@@ -2,12 +2,13 @@
 
 namespace evermap::eval::detail {
 
-RunCapture::RunCapture(std::string name, const std::string& rawlog) : name_(std::move(name)) {
+RunCapture::RunCapture(std::string name, const std::string& rawlog, bool keep) : name_(std::move(name)), keep_(keep) {
   if (!rawlog.empty()) writer_ = std::make_unique<io::RawlogWriter>(rawlog);
 }
 
 void RunCapture::Add(const mrpt::obs::CObservation& observation) {
   if (writer_) writer_->Write(observation);
+  if (!keep_) return;
   observations_.push_back(std::dynamic_pointer_cast<mrpt::obs::CObservation>(observation.duplicateGetSmartPtr()));
 }
 

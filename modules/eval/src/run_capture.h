@@ -18,8 +18,10 @@ namespace evermap::eval::detail {
 
 class RunCapture final : public sim::ObservationSink, public io::ObservationSource {
  public:
-  // `rawlog` (may be empty): also write every observation there.
-  RunCapture(std::string name, const std::string& rawlog);
+  // `rawlog` (may be empty): also write every observation there. With
+  // `keep` false the observations are only written, not kept (the source
+  // then replays nothing).
+  RunCapture(std::string name, const std::string& rawlog, bool keep = true);
   void Add(const mrpt::obs::CObservation& observation) override;
   std::string Name() const override { return name_; }
   // Closes the rawlog (if any) atomically.
@@ -32,6 +34,7 @@ class RunCapture final : public sim::ObservationSink, public io::ObservationSour
   std::string name_;
   std::vector<mrpt::obs::CObservation::Ptr> observations_;
   std::unique_ptr<io::RawlogWriter> writer_;
+  bool keep_;
 };
 
 }  // namespace evermap::eval::detail

@@ -74,8 +74,9 @@ SimNavigationRun RunSimNavigation(const sim::World& world, const sim::RigOptions
     const Ticks t = interface.now();
     if (log) log->Sense(robot, environment, t);
     if (step % steps_per_control == 0) {
-      const navigation::NavigatorStep s = navigator.Step(interface, camera);
+      navigation::NavigatorStep s = navigator.Step(interface, camera);
       run.trajectory.push_back({robot.time_s(), robot.true_pose(), s.odometry, s.drive.avoiding});
+      if (s.keyframe && request.keep_keyframes) run.keyframes.push_back(std::move(*s.keyframe));
       if (s.sample) {
         run.samples.push_back(*s.sample);
         if (progress) progress(robot.time_s(), navigator.guide().nodes_reached());

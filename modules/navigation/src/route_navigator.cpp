@@ -125,8 +125,9 @@ NavigatorStep RouteNavigator::Step(mrpt::nav::CRobot2NavInterface& robot, io::Pa
     last_sequence_ = pano->sequence;
     const double captured_s = mrpt::Clock::toDouble(pano->image->timestamp);
     const Pose2D at_capture = OdometryAt(captured_s).value_or(step.odometry);
-    const vision::SphericalView view = vision::ViewFromObservation(*pano->image, camera_, extractor_);
+    vision::SphericalView view = vision::ViewFromObservation(*pano->image, camera_, extractor_);
     GuideSample sample = guide_->Update(pano->stamp, at_capture, view);
+    step.keyframe = map::Keyframe{pano->stamp, at_capture, std::move(view)};
     if (sample.state == GuideState::kFollowing) {
       goal_.heading_rad = sample.desired_odom_rad;
       goal_.heading_stamp_s = captured_s;

@@ -53,6 +53,8 @@ struct SimNavigationRequest {
   // runs with the paper strategy may turn it off, e.g. to run in parallel
   // threads; the PTG strategy (MRPT's navigator) needs it.
   bool drive_mrpt_clock = true;
+  // Keep every processed panorama as a keyframe (SimNavigationRun::keyframes).
+  bool keep_keyframes = false;
 };
 
 // A true start pose near `node` (uniform in a disc of max_offset_m, yaw
@@ -78,6 +80,7 @@ struct SimNavigationRun {
   bool reached_goal = false;
   double goal_distance_m = 0.0;         // true distance from the last node's taught position at the end
   uint64_t panoramas = 0;               // captured by the camera
+  std::vector<map::Keyframe> keyframes;  // with keep_keyframes: the panoramas the navigator used
 };
 
 // `record` (may be null) receives the run as a standard simulator rawlog

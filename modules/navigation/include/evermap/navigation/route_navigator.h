@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "evermap/io/panorama_source.h"
+#include "evermap/map/keyframe.h"
 #include "evermap/navigation/drive_strategy.h"
 #include "evermap/navigation/route_guide.h"
 #include "evermap/vision/equirect_camera.h"
@@ -58,6 +59,9 @@ const char* RunOutcomeName(RunOutcome outcome);
 struct NavigatorStep {
   RunOutcome outcome = RunOutcome::kRunning;
   std::optional<GuideSample> sample;  // set when a new panorama was processed
+  // ... and that panorama as a keyframe (its view, the odometry at its
+  // capture), e.g. for the night's map update without extracting it again.
+  std::optional<map::Keyframe> keyframe;
   DriveStepReport drive;
   Pose2D odometry;                    // the interface's pose at this step
   double time_s = 0.0;                // since the first step, on the robot's clock
