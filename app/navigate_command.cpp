@@ -67,10 +67,6 @@ std::string LocateTaughtRawlog(const NavigateArgs& a, const map::HybridMap& hybr
                    "source \"" + Printable(hybrid.teach_source) + "\" was not found beside the map, here or in rawlogs/");
 }
 
-std::string DefaultRoute(const map::HybridMap& hybrid) {
-  return std::to_string(hybrid.nodes.begin()->first) + ".." + std::to_string(hybrid.nodes.rbegin()->first);
-}
-
 void RunNavigate(const NavigateArgs& a, AppContext& ctx) {
   const MapConfig map_config = LoadMapConfig(a.ini);
   const navigation::NavigationConfig nav_config = navigation::NavigationConfig::Load(a.navigation_ini);
@@ -80,7 +76,7 @@ void RunNavigate(const NavigateArgs& a, AppContext& ctx) {
   const vision::EquirectCamera camera = MapCamera(hybrid, a.map);
 
   eval::SimNavigationRequest request;
-  request.route = navigation::ParseRoute(a.route.empty() ? DefaultRoute(hybrid) : a.route, hybrid);
+  request.route = navigation::ParseRoute(a.route, hybrid);
   request.mode = a.mode.empty() ? map_config.pipeline.localise.mode : *map::ParseViewMode(a.mode);
   request.avoid = a.avoid.empty() ? nav_config.navigator.avoid : *navigation::ParseAvoidStrategy(a.avoid);
   request.start = ParseIsoUtc(a.start);
@@ -150,7 +146,7 @@ void RunHeading(const HeadingArgs& a, AppContext& ctx) {
   const map::HybridMap hybrid = map::LoadBundle(a.map);
   const vision::EquirectCamera camera = MapCamera(hybrid, a.map);
   const map::ViewMode mode = a.mode.empty() ? map_config.pipeline.localise.mode : *map::ParseViewMode(a.mode);
-  navigation::RouteGuide guide(hybrid, navigation::ParseRoute(a.route.empty() ? DefaultRoute(hybrid) : a.route, hybrid),
+  navigation::RouteGuide guide(hybrid, navigation::ParseRoute(a.route, hybrid),
                                mode, nav_config.guide, nav_config.heading, map_config.pipeline.localise,
                                map_config.pipeline.matching, map_config.pipeline.pose);
   io::RawlogSource source = OpenRawlog(a.rawlog);

@@ -35,7 +35,19 @@ nlohmann::json MeasurementJson(const std::optional<navigation::NodeMeasurement>&
           {"passed", m->passed ? nlohmann::json(*m->passed) : nlohmann::json()}};
 }
 
-nlohmann::json SampleJson(const navigation::GuideSample& s, const navigation::Route& route) {
+nlohmann::json NodesJson(const std::vector<navigation::NodeScore>& scores) {
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const navigation::NodeScore& n : scores) {
+    nodes.push_back({{"node", n.node},
+                     {"reached", n.reached},
+                     {"similarity", n.best_similarity},
+                     {"mean_similarity", n.mean_similarity},
+                     {"panoramas", n.panoramas}});
+  }
+  return nodes;
+}
+
+nlohmann::json SampleJson(const navigation::GuideSample& s) {
   nlohmann::json j = {{"stamp", FormatIsoUtc(s.stamp)},
                       {"state", navigation::GuideStateName(s.state)},
                       {"leg", s.leg},
@@ -55,7 +67,6 @@ nlohmann::json SampleJson(const navigation::GuideSample& s, const navigation::Ro
     j["desired_deg"] = vision::RadToDeg(s.desired_rad);
   }
   if (!s.reason.empty()) j["reason"] = s.reason;
-  (void)route;
   return j;
 }
 
@@ -93,21 +104,14 @@ std::vector<exporting::PlanPath> RunPlanPaths(const eval::SimNavigationRun& run,
 
 nlohmann::json RunJson(const eval::SimNavigationRun& run, const eval::SimNavigationRequest& request,
                        const sim::World& world, const map::HybridMap& map, const std::string& map_path, const std::string& taught_path) {
-  nlohmann::json nodes = nlohmann::json::array();
-  for (const navigation::NodeScore& n : run.metrics.nodes) {
-    nodes.push_back({{"node", n.node},
-                     {"reached", n.reached},
-                     {"similarity", n.best_similarity},
-                     {"mean_similarity", n.mean_similarity},
-                     {"panoramas", n.panoramas}});
-  }
+  const nlohmann::json nodes = NodesJson(run.metrics.nodes);
   nlohmann::json collisions = nlohmann::json::array();
   for (const sim::Collision& c : run.collisions) {
     collisions.push_back(
         {{"time_s", c.time_s}, {"x", c.pose.x()}, {"y", c.pose.y()}, {"object", world.ObjectName(c.object_id)}});
   }
   nlohmann::json samples = nlohmann::json::array();
-  for (const navigation::GuideSample& s : run.samples) samples.push_back(SampleJson(s, request.route));
+  for (const navigation::GuideSample& s : run.samples) samples.push_back(SampleJson(s));
   return {{"map", map_path},
           {"map_nodes", map.nodes.size()},
           {"route", navigation::RouteText(request.route)},
@@ -188,15 +192,8 @@ nlohmann::json HeadingJson(const std::vector<navigation::GuideSample>& samples, 
                            const std::vector<navigation::Point2>& odometry, const std::string& map_path,
                            const std::string& rawlog_path, map::ViewMode mode) {
   nlohmann::json rows = nlohmann::json::array();
-  for (const navigation::GuideSample& s : samples) rows.push_back(SampleJson(s, guide.route()));
-  nlohmann::json nodes = nlohmann::json::array();
-  for (const navigation::NodeScore& n : navigation::ScoreNodes(guide.route(), samples, guide.nodes_reached())) {
-    nodes.push_back({{"node", n.node},
-                     {"reached", n.reached},
-                     {"similarity", n.best_similarity},
-                     {"mean_similarity", n.mean_similarity},
-                     {"panoramas", n.panoramas}});
-  }
+  for (const navigation::GuideSample& s : samples) rows.push_back(SampleJson(s));
+  const nlohmann::json nodes = NodesJson(navigation::ScoreNodes(guide.route(), samples, guide.nodes_reached()));
   return {{"map", map_path},
           {"scored", "odometry at the guided panoramas"},
           {"length_m", navigation::TrajectoryLength(odometry)},

@@ -35,6 +35,7 @@ TEST(Route, RangesListsAndLoops) {
   const Route loop = ParseRoute("loop", m);
   EXPECT_EQ(loop.nodes, (std::vector<map::NodeId>{0, 1, 2, 3, 4, 5, 0}));
   EXPECT_TRUE(loop.closed());
+  EXPECT_EQ(ParseRoute("", m).nodes, (std::vector<map::NodeId>{0, 1, 2, 3, 4, 5}));
   EXPECT_FALSE(ParseRoute("0..5", m).closed());
 }
 

@@ -83,11 +83,7 @@ EpisodicResult RunEpisodicExperiment(const sim::World& world, const sim::RigOpti
     result.taught.teach_source = teach.Name();
     result.taught_path = ReadTaughtPath(teach, result.taught);
   }
-  result.route = navigation::ParseRoute(
-      options.route.empty() ? std::to_string(result.taught.nodes.begin()->first) + ".." +
-                                  std::to_string(result.taught.nodes.rbegin()->first)
-                            : options.route,
-      result.taught);
+  result.route = navigation::ParseRoute(options.route, result.taught);
 
   const std::vector<Ticks> times = RunTimes(options.schedule);
   result.runs.resize(2 * times.size());

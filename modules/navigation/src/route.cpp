@@ -35,9 +35,9 @@ map::NodeId ParseId(std::string_view route, std::string_view item, const map::Hy
 Route ParseRoute(std::string_view text, const map::HybridMap& map) {
   if (map.nodes.empty()) Bad(text, "the map has no nodes");
   Route route;
-  if (text == "loop") {
+  if (text == "loop" || text.empty()) {
     for (const auto& [id, node] : map.nodes) route.nodes.push_back(id);
-    route.nodes.push_back(route.nodes.front());
+    if (!text.empty()) route.nodes.push_back(route.nodes.front());
   } else {
     size_t start = 0;
     while (start <= text.size()) {

@@ -5,6 +5,7 @@
 //   "3,4,5"     a list; items may mix: "0..4,7,8"
 //   "loop"      every node of the map in ascending id order, then the first
 //               again (the route closes on itself)
+//   ""          every node of the map in ascending id order (the default)
 // Every node must exist in the map, consecutive nodes must differ and a
 // route has at least two nodes. The edge lengths (for node progression)
 // are the distances between the nodes' poses in the map's pose graph. A leg
