@@ -44,11 +44,6 @@ Ticks ParseStartDay(const std::string& text) {
 
 void RunEpisodic(const EpisodicArgs& a, AppContext& ctx) {
   namespace fs = std::filesystem;
-  const MapConfig map_config = LoadMapConfig(a.ini);
-  const navigation::NavigationConfig nav_config = navigation::NavigationConfig::Load(a.navigation_ini);
-  const SimConfig sim_config = LoadSimConfig(a.sim_ini);
-  const sim::World world = LoadWorldArg(a.world);
-
   eval::EpisodicOptions options;
   options.schedule.start = ParseStartDay(a.start);
   options.schedule.weeks = a.weeks;
@@ -57,6 +52,11 @@ void RunEpisodic(const EpisodicArgs& a, AppContext& ctx) {
   options.route = a.route;
   options.threads = a.threads;
   if (auto e = options.Validate()) throw UsageError("experiment episodic: " + *e);
+  // The arguments first, then the files.
+  const MapConfig map_config = LoadMapConfig(a.ini);
+  const navigation::NavigationConfig nav_config = navigation::NavigationConfig::Load(a.navigation_ini);
+  const SimConfig sim_config = LoadSimConfig(a.sim_ini);
+  const sim::World world = LoadWorldArg(a.world);
   if (fs::exists(a.output) && !fs::is_directory(a.output)) {
     throw UsageError("-o " + a.output + ": exists and is not a folder");
   }
