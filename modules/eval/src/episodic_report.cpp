@@ -62,7 +62,8 @@ std::string Markdown(const EpisodicResult& result, const EpisodicSummary& s, con
         PlusMinus(ad.bending_energy_mean, ad.bending_energy_std, 3) + " |\n";
   md += "| mean lateral deviation [m] (largest) | — | " + F(st.lateral_mean_m, 3) + " (" + F(st.lateral_max_m, 2) +
         ") | " + F(ad.lateral_mean_m, 3) + " (" + F(ad.lateral_max_m, 2) + ") |\n";
-  md += "| runs that reached the last node | 38/38 | " + std::to_string(st.runs_reached_goal) + "/" +
+  md += "| runs that reached the last node | " + std::to_string(paper.runs) + "/" + std::to_string(paper.runs) +
+        " | " + std::to_string(st.runs_reached_goal) + "/" +
         std::to_string(st.runs) + " | " + std::to_string(ad.runs_reached_goal) + "/" + std::to_string(ad.runs) + " |\n";
   md += "| collisions / avoidance manoeuvres | — | " + std::to_string(st.collisions) + " / " +
         std::to_string(st.avoidance_manoeuvres) + " | " + std::to_string(ad.collisions) + " / " +
