@@ -6,6 +6,7 @@ evermap_add_benchmark(spectral_nonuniform SOURCES bench_spectral_nonuniform.cpp 
 evermap_add_benchmark(vision SOURCES bench_vision.cpp DEPS evermap::vision opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d)
 evermap_add_benchmark(sim SOURCES bench_sim.cpp DEPS evermap::sim)
 evermap_add_benchmark(temporal SOURCES bench_temporal.cpp DEPS evermap::temporal)
+evermap_add_benchmark(places SOURCES bench_places.cpp DEPS evermap::temporal)
 evermap_add_benchmark(sim_office SOURCES bench_sim_office.cpp DEPS evermap::sim)
 target_compile_definitions(bench_sim_office PRIVATE EVERMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 evermap_add_benchmark(map SOURCES bench_map.cpp DEPS evermap::map evermap::io mrpt::obs)

@@ -1,5 +1,9 @@
 evermap_add_module(temporal
   SOURCES
+    src/feature_place.cpp
+    src/feature_place_file.cpp
+    src/feature_place_map.cpp
+    src/feature_place_options.cpp
     src/frame.cpp
     src/localisation.cpp
     src/map_builder.cpp
@@ -13,6 +17,7 @@ evermap_add_module(temporal
   PUBLIC_DEPS
     evermap::core
     evermap::spectral
+    evermap::vision
     Eigen3::Eigen
     octomap
     octomath

@@ -6,10 +6,13 @@ evermap_add_module(vision
     src/equirect_camera_config.cpp
     src/feature_extractor.cpp
     src/feature_options.cpp
+    src/feature_set.cpp
     src/hamming_kernels.cpp
     src/keypoint_selection.cpp
     src/matching.cpp
     src/observation_view.cpp
+    src/pinhole_camera.cpp
+    src/pinhole_features.cpp
     src/planar_pose.cpp
     src/general_pose.cpp
     src/pose_geometry.cpp

@@ -87,8 +87,12 @@ std::vector<std::filesystem::path> ShippedIniFiles() {
     // World files (ini/worlds/) are read whole by sim::World (WorldFilesLoad);
     // places.ini, one section per place, by temporal::LoadPlaces (PlacesFileLoads);
     // navigation.ini, whose MRPT navigator sections only the navigator can
-    // check, by navigation::NavigationConfig::Load (NavigationFileLoads).
+    // check, by navigation::NavigationConfig::Load (NavigationFileLoads);
+    // places_features.ini, whose sections reuse the vision option structs
+    // under places_* names, by temporal::FeaturePlaceConfig::FromIni
+    // (FeaturePlaceOptions.ShippedIniLoadsStrictly in tests/temporal).
     if (e.path().parent_path().filename() == "worlds") continue;
+    if (e.path().filename() == "places_features.ini") continue;
     if (e.path().filename() == "places.ini") continue;
     if (e.path().filename() == "navigation.ini") continue;
     if (e.path().extension() == ".ini") files.push_back(e.path());

@@ -1,5 +1,8 @@
 evermap_add_test(temporal
   SOURCES
+    test_feature_place.cpp
+    test_feature_place_file.cpp
+    test_feature_place_map.cpp
     test_localisation.cpp
     test_map_file.cpp
     test_real_data.cpp
