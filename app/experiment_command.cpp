@@ -78,6 +78,7 @@ void RunEpisodic(const EpisodicArgs& a, AppContext& ctx) {
   eval::ReportContext context;
   context.command = a.command;
   context.world_name = world.name();
+  context.views_per_node = map_config.pipeline.update.views_per_node;
   eval::WriteEpisodicReport(result, summary, world, context, a.output);
 
   const eval::RobotSummary& st = summary.static_robot;

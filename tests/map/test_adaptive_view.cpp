@@ -109,6 +109,35 @@ TEST(AdaptiveView, ForgottenShortTermFeatureLeavesWithinTwoDays) {
   EXPECT_EQ(a.ids(), (std::vector<FeatureId>{0, 2}));
 }
 
+// Detections from the day's other views of the node (views_per_node): a
+// stored feature seen only there is rehearsed / advanced like one of the
+// chosen view, and counted once however often it is given.
+TEST(AdaptiveView, AlsoDetectedFeaturesCountAsDetections) {
+  AdaptiveView a = AdaptiveView::FromTeachView(MakeView(3, 0), {});
+  a.ApplyDay(MakeView(2, 10), Ids{FeatureId{0}, std::nullopt});  // id 3 enters STM S1
+  ASSERT_EQ(a.memory().Find(3)->stage, 1);
+  // Chosen view sees id 0 only; the other views saw 1, 3, 0 and 1 again.
+  const std::vector<FeatureId> also = {1, 3, 0, 1};
+  const memory::UpdateReport r = a.ApplyDay(MakeView(1, 10), Ids{FeatureId{0}}, also);
+  EXPECT_EQ(r.rehearsed, 2u);  // 0 and 1
+  EXPECT_EQ(r.decayed, 1u);    // only 2 was missed everywhere
+  EXPECT_EQ(r.advanced, 1u);   // 3: S1 -> S2
+  EXPECT_EQ(r.added, 0u);
+  EXPECT_EQ(a.memory().Find(1)->stage, 1);
+  EXPECT_EQ(a.memory().Find(2)->stage, 3);  // missed on both days: S1 -> S3
+  EXPECT_EQ(a.memory().Find(3)->stage, 2);
+  // The same day without the other views: 1 decays, 3 is reset.
+  AdaptiveView b = AdaptiveView::FromTeachView(MakeView(3, 0), {});
+  b.ApplyDay(MakeView(2, 10), Ids{FeatureId{0}, std::nullopt});
+  const memory::UpdateReport rb = b.ApplyDay(MakeView(1, 10), Ids{FeatureId{0}});
+  EXPECT_EQ(rb.decayed, 2u);
+  EXPECT_EQ(rb.forgotten_stm, 1u);
+  // An identity the node does not store is an error and changes nothing.
+  const AdaptiveView before = a;
+  EXPECT_THROW(a.ApplyDay(MakeView(1, 10), Ids{FeatureId{0}}, std::vector<FeatureId>{42}), DataError);
+  EXPECT_TRUE(a == before);
+}
+
 TEST(AdaptiveView, ApplyDayErrorsLeaveTheViewUnchanged) {
   AdaptiveView a = AdaptiveView::FromTeachView(MakeView(3, 0), {});
   const AdaptiveView before = a;

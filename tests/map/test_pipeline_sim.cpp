@@ -352,5 +352,51 @@ TEST_F(PipelineSim, UpdateIsDeterministic) {
   EXPECT_TRUE(a == g->updated);
 }
 
+// views_per_node = 3: the node's three best views of the day all give
+// detections, the best alone new features. Against the paper's single view
+// on the same day and map: at least as many stored features detected per
+// node (more over the map), the same chosen view and the same new features,
+// and fewer LTM features missed.
+TEST_F(PipelineSim, MoreViewsPerNodeDetectMoreStoredFeatures) {
+  std::vector<Keyframe> last;
+  const int64_t day = g->updates.back().days.front().day;
+  for (const Keyframe& k : g->route.keyframes) {
+    if (DayNumber(k.stamp, g->options.update.day_boundary_h) == day) last.push_back(k);
+  }
+  PipelineOptions three = g->options;
+  three.update.views_per_node = 3;
+  HybridMap one_map = g->before_day.back();
+  HybridMap three_map = g->before_day.back();
+  const UpdateResult one = ApplyDailyUpdate(one_map, last, g->options);
+  const UpdateResult more = ApplyDailyUpdate(three_map, last, three);
+  ASSERT_EQ(one.days.size(), 1u);
+  ASSERT_EQ(more.days.size(), 1u);
+  const std::vector<NodeUpdate>& a = one.days.front().nodes;
+  const std::vector<NodeUpdate>& b = more.days.front().nodes;
+  ASSERT_EQ(a.size(), b.size());
+  uint32_t detected_one = 0, detected_three = 0, used_more = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].node, b[i].node);
+    EXPECT_EQ(a[i].keyframe, b[i].keyframe) << "node " << a[i].node;
+    EXPECT_EQ(a[i].views_used, 1u);
+    EXPECT_EQ(b[i].views_used, std::min<uint32_t>(3u, b[i].candidates));
+    EXPECT_GE(b[i].matched_stored, a[i].matched_stored) << "node " << a[i].node;
+    EXPECT_EQ(b[i].record.added, a[i].record.added) << "node " << a[i].node;
+    detected_one += a[i].matched_stored;
+    detected_three += b[i].matched_stored;
+    if (b[i].views_used > 1) ++used_more;
+  }
+  std::printf("stored features detected: %u with one view per node, %u with three\n", detected_one,
+              detected_three);
+  EXPECT_GE(used_more, a.size() / 2);
+  EXPECT_GT(detected_three, detected_one);
+  size_t ltm_one = 0, ltm_three = 0;
+  for (const auto& [id, node] : one_map.nodes) ltm_one += node.adaptive.memory().Count(memory::Store::kLongTerm);
+  for (const auto& [id, node] : three_map.nodes) {
+    ltm_three += node.adaptive.memory().Count(memory::Store::kLongTerm);
+  }
+  EXPECT_GE(ltm_three, ltm_one);
+}
+
 }  // namespace
 }  // namespace evermap::map

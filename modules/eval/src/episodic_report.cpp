@@ -92,6 +92,14 @@ std::string Markdown(const EpisodicResult& result, const EpisodicSummary& s, con
   md += "- Best view (the paper's metric): per node, the run's panorama with the most matches to that node, among "
         "those measured against it while it was the leg's current or next node. Path: every panorama of the run "
         "against the leg's current node.\n";
+  md += "- Nightly update of the adaptive map: per node the day's best view, transferred into the node frame, "
+        "drives the STM/LTM memory" +
+        (context.views_per_node > 1
+             ? "; the node's " + std::to_string(context.views_per_node) +
+                   " best views of the day count as its detections (`[map_update] views_per_node`), new features "
+                   "come from the best view only"
+             : std::string(" (the paper's rule, `[map_update] views_per_node = 1`)")) +
+        ".\n";
   md += "- Bending energy: curvature = turning angle / ds after resampling the trajectory every 5 cm of arc length.\n";
   md += "- Runs: `runs.csv`; summary: `summary.json`. Wall time " + F(result.wall_s, 1) + " s.\n";
   return md;

@@ -80,6 +80,7 @@ std::string SummaryJson(const EpisodicResult& result, const EpisodicSummary& sum
       {"route", navigation::RouteText(result.route)},
       {"runs_per_robot", result.runs.size() / 2},
       {"counted_from_utc", FormatIsoUtc(summary.counted_from)},
+      {"views_per_node", context.views_per_node},
       {"robots", {{"static", RobotJson(summary.static_robot)}, {"adaptive", RobotJson(summary.adaptive_robot)}}},
       {"best_view_ratio", summary.best_view_ratio},
       {"path_ratio", summary.path_ratio},

@@ -92,6 +92,12 @@ vision::SphericalView AdaptiveView::StoreView(memory::Store store,
 
 memory::UpdateReport AdaptiveView::ApplyDay(const vision::SphericalView& day_view,
                                             std::span<const std::optional<FeatureId>> matched) {
+  return ApplyDay(day_view, matched, {});
+}
+
+memory::UpdateReport AdaptiveView::ApplyDay(const vision::SphericalView& day_view,
+                                            std::span<const std::optional<FeatureId>> matched,
+                                            std::span<const FeatureId> also_detected) {
   if (matched.size() != day_view.size()) {
     throw DataError("adaptive view: " + std::to_string(matched.size()) + " match entries for a view of " +
                     std::to_string(day_view.size()) + " features");
@@ -116,6 +122,20 @@ memory::UpdateReport AdaptiveView::ApplyDay(const vision::SphericalView& day_vie
     } else {
       view_ids[i] = next;
       fresh.emplace_back(next++, i);
+    }
+  }
+  if (!also_detected.empty()) {
+    std::vector<FeatureId> seen(view_ids.begin(), view_ids.end());
+    std::sort(seen.begin(), seen.end());
+    std::vector<FeatureId> extra(also_detected.begin(), also_detected.end());
+    std::sort(extra.begin(), extra.end());
+    extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
+    for (FeatureId id : extra) {
+      if (!std::binary_search(ids_.begin(), ids_.end(), id)) {
+        throw DataError("adaptive view: a feature detected in another view of the day has id " +
+                        std::to_string(id) + ", which the node does not store");
+      }
+      if (!std::binary_search(seen.begin(), seen.end(), id)) view_ids.push_back(id);
     }
   }
   memory::UpdateReport report = memory_.Update(view_ids);  // throws on repeats, changes nothing

@@ -70,34 +70,32 @@ DayUpdate UpdateDay(HybridMap& map, int64_t day, std::span<const Keyframe> keyfr
   d.views = static_cast<uint32_t>(rows.size());
   const Localiser localiser(map, ViewMode::kAdaptive, o.localise, o.matching, o.pose);
 
-  struct Best {
+  // Every view of the day that names a node with a yaw and >= min_matches.
+  struct Candidate {
     size_t keyframe = 0;
     uint32_t similarity = 0;
     double yaw = 0.0;
-    uint32_t candidates = 0;
   };
-  std::map<NodeId, Best> best;
+  std::map<NodeId, std::vector<Candidate>> candidates;
   for (size_t row : rows) {
     const LocaliseResult r = localiser.Localise(keyframes[row].view);
     if (!r.best) continue;
     ++d.localised;
     if (!r.yaw_rad || r.similarity < static_cast<uint32_t>(o.update.min_matches)) continue;
-    Best& b = best[*r.best];
-    ++b.candidates;
-    if (b.candidates == 1 || r.similarity > b.similarity) {
-      b.keyframe = row;
-      b.similarity = r.similarity;
-      b.yaw = *r.yaw_rad;
-    }
+    candidates[*r.best].push_back({row, r.similarity, *r.yaw_rad});
   }
 
-  for (const auto& [id, b] : best) {
+  for (auto& [id, list] : candidates) {
+    // Best first; ties keep the earlier view (stable over stream order).
+    std::stable_sort(list.begin(), list.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.similarity > b.similarity; });
+    const Candidate& b = list.front();
     MapNode& node = map.nodes.at(id);
     const vision::SphericalView& view = keyframes[b.keyframe].view;
     NodeUpdate u;
     u.node = id;
     u.keyframe = b.keyframe;
-    u.candidates = b.candidates;
+    u.candidates = static_cast<uint32_t>(list.size());
     DayRecord& rec = u.record;
     rec.day = day;
     rec.view_time = keyframes[b.keyframe].stamp;
@@ -108,9 +106,24 @@ DayUpdate UpdateDay(HybridMap& map, int64_t day, std::span<const Keyframe> keyfr
     const vision::SphericalView transferred = RotateViewIntoNodeFrame(view, b.yaw);
     const std::vector<std::optional<memory::FeatureId>> matched =
         MatchStored(node.adaptive, transferred, o);
-    u.matched_stored = static_cast<uint32_t>(
-        std::count_if(matched.begin(), matched.end(), [](const auto& m) { return m.has_value(); }));
-    const memory::UpdateReport report = node.adaptive.ApplyDay(transferred, matched);
+    // The next best views (views_per_node): their stored matches are
+    // detections too.
+    std::vector<memory::FeatureId> detected;
+    for (const std::optional<memory::FeatureId>& m : matched) {
+      if (m) detected.push_back(*m);
+    }
+    const size_t views = std::min(list.size(), static_cast<size_t>(o.update.views_per_node));
+    for (size_t k = 1; k < views; ++k) {
+      const vision::SphericalView other = RotateViewIntoNodeFrame(keyframes[list[k].keyframe].view, list[k].yaw);
+      for (const std::optional<memory::FeatureId>& m : MatchStored(node.adaptive, other, o)) {
+        if (m) detected.push_back(*m);
+      }
+    }
+    std::sort(detected.begin(), detected.end());
+    detected.erase(std::unique(detected.begin(), detected.end()), detected.end());
+    u.views_used = static_cast<uint32_t>(views);
+    u.matched_stored = static_cast<uint32_t>(detected.size());
+    const memory::UpdateReport report = node.adaptive.ApplyDay(transferred, matched, detected);
     rec.added = static_cast<uint32_t>(report.added);
     rec.promoted = static_cast<uint32_t>(report.promoted);
     rec.forgotten = static_cast<uint32_t>(report.forgotten());

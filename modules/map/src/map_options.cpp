@@ -58,6 +58,7 @@ const OptionTable<UpdateOptions>& UpdateTable() {
       Number("day_boundary_h", &O::day_boundary_h, Range::ClosedOpen(0, 24)),
       Integer("min_matches", &O::min_matches, Range::Closed(1, 100000)),
       Angle("match_inlier_threshold_deg", &O::match_inlier_threshold_rad, Range::OpenClosed(0, 45)),
+      Integer("views_per_node", &O::views_per_node, Range::Closed(1, 1000)),
   };
   return table;
 }

@@ -24,6 +24,7 @@ struct ReportContext {
   std::string command;     // the command line that ran it, for the report
   std::string world_name;
   std::string parcel_object = "box_delivery";  // world object whose presence marks the parcel days
+  int views_per_node = 1;  // [map_update] views_per_node of the nightly update, for the method notes
 };
 
 // The paper's figures (Dayoub et al. §6), quoted beside evermap's.

@@ -55,6 +55,13 @@ class AdaptiveView {
   // identity is not stored or repeats, or the view's camera/detector differ.
   memory::UpdateReport ApplyDay(const vision::SphericalView& day_view,
                                 std::span<const std::optional<memory::FeatureId>> matched);
+  // The same sleep phase, where `also_detected` are stored identities seen
+  // in the day's other views of the node (daily_update.h, views_per_node):
+  // they count as detections too; identities already in `matched` or
+  // repeated are counted once. DataError if one is not stored.
+  memory::UpdateReport ApplyDay(const vision::SphericalView& day_view,
+                                std::span<const std::optional<memory::FeatureId>> matched,
+                                std::span<const memory::FeatureId> also_detected);
 
   friend bool operator==(const AdaptiveView&, const AdaptiveView&) = default;
 

@@ -8,15 +8,20 @@
 //     re-running a day never counts it twice.
 //  2. Localisation of every keyframe of the day against the adaptive (LTM)
 //     reference views as they were before the day (localiser.h).
-//  3. Per node, only the day's view with the most matches to the node's
-//     reference view is kept, if it has at least min_matches.
+//  3. Per node, the day's view with the most matches to the node's
+//     reference view is chosen, if it has at least min_matches. With
+//     views_per_node = K > 1 the next K - 1 views of that node (by matches,
+//     each >= min_matches) are used as well, for detections only (step 5).
 //  4. Transfer into the node frame with the estimated yaw (view_transfer.h).
 //  5. Which stored features each transferred feature is: descriptor matching
 //     against the LTM features and, separately, the STM features (an LTM
 //     match wins), then geometric verification of all those
 //     correspondences together with EstimateRelativePose (planar model,
 //     match_inlier_threshold): inliers carry the stored identity, every other
-//     day feature is new.
+//     day feature is new. The other views of step 3 go through the same
+//     matching; the stored identities they match are detected as well (a
+//     feature seen from anywhere near the node is rehearsed), but only the
+//     chosen view brings new features.
 //  6. AdaptiveView::ApplyDay (the memory update), a DayRecord per updated
 //     node (similarity of the chosen view to the static view and to the LTM
 //     before the update, yaw, added / promoted / forgotten, sizes), and the
@@ -40,8 +45,9 @@ int64_t DayNumber(Ticks t, double day_boundary_h);
 struct NodeUpdate {
   NodeId node = 0;
   size_t keyframe = 0;          // index into the keyframes given
-  uint32_t candidates = 0;      // the day's views localised to this node
-  uint32_t matched_stored = 0;  // transferred features that matched a stored one
+  uint32_t candidates = 0;      // the day's views localised to this node (>= min_matches)
+  uint32_t views_used = 1;      // of those, how many gave detections (views_per_node)
+  uint32_t matched_stored = 0;  // stored features detected in those views
   DayRecord record;
 };
 

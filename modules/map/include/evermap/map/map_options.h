@@ -77,6 +77,14 @@ struct UpdateOptions {
   // descriptors match and their bearings agree with the epipolar geometry
   // re-estimated in the node frame within this threshold.
   double match_inlier_threshold_rad = 0.026179938779914941;  // 1.5 deg (key _deg)
+  // How many of the day's views of a node count as its detections (the
+  // paper: 1, the best view). With K > 1 the node's K best-matching views of
+  // the day (those localised to it, each with >= min_matches) are all matched
+  // against the stored features: a stored feature seen in any of them counts
+  // as detected, so what the robot sees on its way to and from the node
+  // keeps its features in memory. New features still come only from the best
+  // view, so the reference view stays the one seen from near the node centre.
+  int views_per_node = 1;
 
   static UpdateOptions FromConfig(const config::IniSection& section);
   std::optional<std::string> Validate() const;
