@@ -66,10 +66,17 @@ void RunEpisodic(const EpisodicArgs& a, AppContext& ctx) {
     fs::create_directories(options.rawlog_dir);
   }
 
+  // "episodic (static 12/38, adaptive 11/38): 30% (23/76) 61.0 s, ~142 s left"
   ProgressLine progress("episodic", 2 * static_cast<uint64_t>(a.runs), ctx.ShowProgress(), " runs");
-  const eval::EpisodicResult result =
-      eval::RunEpisodicExperiment(world, sim_config.rig, sim_config.record, map_config.pipeline, map_config.features,
-                                  nav_config, options, [&](size_t done, size_t, eval::Robot) { progress.Update(done); });
+  int robot_done[2] = {0, 0};
+  auto on_run = [&](size_t done, size_t, eval::Robot robot) {
+    ++robot_done[robot == eval::Robot::kAdaptive ? 1 : 0];
+    progress.set_label("episodic (static " + std::to_string(robot_done[0]) + "/" + std::to_string(a.runs) +
+                       ", adaptive " + std::to_string(robot_done[1]) + "/" + std::to_string(a.runs) + ")");
+    progress.Update(done);
+  };
+  const eval::EpisodicResult result = eval::RunEpisodicExperiment(
+      world, sim_config.rig, sim_config.record, map_config.pipeline, map_config.features, nav_config, options, on_run);
   progress.Finish();
   // Counted: the runs after the first week; a one-week experiment counts all.
   const Ticks week_one_end =

@@ -52,6 +52,19 @@ TEST(Progress, EnabledLineRedrawsInPlaceAndClears) {
   std::fclose(f);
 }
 
+TEST(Progress, NewLabelAppearsAtTheFirstDraw) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  {
+    ProgressLine line("work", 10, /*enabled=*/true, "", f);
+    line.set_label("work (static 2/5)");
+    line.Update(4);
+  }
+  const std::string text = Captured(f);
+  EXPECT_EQ(text.rfind("\rwork (static 2/5): 40% (4/10)", 0), 0u) << text;
+  std::fclose(f);
+}
+
 TEST(Logging, LevelsFollowFlags) {
   EXPECT_EQ(LogLevelFromFlags(0, true), LogLevel::kError);
   EXPECT_EQ(LogLevelFromFlags(3, true), LogLevel::kError);

@@ -76,7 +76,7 @@ TEST(MapOptions, ReadsEveryKey) {
   const config::IniFile ini = config::IniFile::FromString(
       "[map_teach]\nnode_spacing_m = 1.5\nsimilarity_drop_min = 20\nvisual_yaw_std_deg = "
       "4\noptimise = false\n"
-      "[map_update]\nday_boundary_h = 3\nmin_matches = 12\nmatch_inlier_threshold_deg = 2\n"
+      "[map_update]\nday_boundary_h = 3\nmin_matches = 12\nmatch_inlier_threshold_deg = 2\nviews_per_node = 2\n"
       "[map_localise]\nmode = static\nshortlist_size = 5\nseed = 9\n"
       "[memory]\nstm_stages = 2\n",
       "test.ini");
@@ -87,6 +87,7 @@ TEST(MapOptions, ReadsEveryKey) {
   EXPECT_FALSE(o.teach.optimise);
   EXPECT_DOUBLE_EQ(o.update.day_boundary_h, 3.0);
   EXPECT_EQ(o.update.min_matches, 12);
+  EXPECT_EQ(o.update.views_per_node, 2);
   EXPECT_EQ(o.localise.mode, ViewMode::kStatic);
   EXPECT_EQ(o.localise.shortlist_size, 5);
   EXPECT_EQ(o.localise.seed, 9u);
@@ -108,6 +109,7 @@ TEST(MapOptions, BadValuesNameTheKey) {
   EXPECT_NE(message("[map_update]\nday_boundary_h = 24\n").find("day_boundary_h"),
             std::string::npos);
   EXPECT_NE(message("[map_localise]\nmode = dynamic\n").find("mode"), std::string::npos);
+  EXPECT_NE(message("[map_update]\nviews_per_node = 0\n").find("views_per_node"), std::string::npos);
   EXPECT_NE(message("[map_teach]\nnode_spacing_m = 1\nmin_node_gap_m = 2\n").find("min_node_gap_m"),
             std::string::npos);
 }

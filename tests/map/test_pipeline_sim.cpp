@@ -363,11 +363,13 @@ TEST_F(PipelineSim, MoreViewsPerNodeDetectMoreStoredFeatures) {
   for (const Keyframe& k : g->route.keyframes) {
     if (DayNumber(k.stamp, g->options.update.day_boundary_h) == day) last.push_back(k);
   }
+  PipelineOptions single = g->options;
+  single.update.views_per_node = 1;
   PipelineOptions three = g->options;
   three.update.views_per_node = 3;
   HybridMap one_map = g->before_day.back();
   HybridMap three_map = g->before_day.back();
-  const UpdateResult one = ApplyDailyUpdate(one_map, last, g->options);
+  const UpdateResult one = ApplyDailyUpdate(one_map, last, single);
   const UpdateResult more = ApplyDailyUpdate(three_map, last, three);
   ASSERT_EQ(one.days.size(), 1u);
   ASSERT_EQ(more.days.size(), 1u);

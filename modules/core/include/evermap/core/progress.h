@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace evermap {
 
@@ -31,6 +32,8 @@ class ProgressLine {
 
   bool enabled() const { return enabled_; }
   void set_total(uint64_t total) { total_ = total; }
+  // Changes the label (e.g. to name the step in progress); shown at the next draw.
+  void set_label(std::string label) { label_ = std::move(label); }
   // Records progress; redraws when enabled and 100 ms have passed.
   void Update(uint64_t done);
   // Clears the line (idempotent; the destructor calls it).

@@ -84,7 +84,10 @@ struct UpdateOptions {
   // as detected, so what the robot sees on its way to and from the node
   // keeps its features in memory. New features still come only from the best
   // view, so the reference view stays the one seen from near the node centre.
-  int views_per_node = 1;
+  // Default 5: in the eight-week experiment (README) adaptive / static rose
+  // from 1.17 (K = 1) to 1.44 (3), 1.48 (5) and 1.48 (every view) at the
+  // best view and from 1.16 to 1.40 along the path; 5 is where it saturates.
+  int views_per_node = 5;
 
   static UpdateOptions FromConfig(const config::IniSection& section);
   std::optional<std::string> Validate() const;
