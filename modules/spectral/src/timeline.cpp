@@ -1,22 +1,35 @@
 #include "evermap/spectral/timeline.h"
 
-#include <charconv>
-#include <cmath>
-#include <limits>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
-#include "evermap/core/atomic_file.h"
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <utility>
+#include <vector>
+
 #include "evermap/core/error.h"
 #include "evermap/core/text.h"
 
 namespace evermap::spectral {
 namespace {
 
-constexpr uint64_t kMaxTimelineBytes = uint64_t{4} << 30;
-
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
   return s;
+}
+
+// A number in messages: shortest %g form ("1e+308", "0.5", "nan").
+std::string Num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
 }
 
 // Parses a whole token as a finite double.
@@ -46,71 +59,162 @@ std::optional<double> DetectGrid(const std::vector<double>& t) {
   return period;
 }
 
+// Parses one line at a time (ParseTimeline feeds a string, ReadTimeline a
+// file as it is read).
+class TimelineParser {
+ public:
+  TimelineParser(std::string source, const TimelineFormat& format, const TimelineLimits& limits)
+      : source_(std::move(source)), format_(format), limits_(limits), per_line_(format.sample_period_s.has_value()) {
+    if (per_line_ && !(*format.sample_period_s > 0 && *format.sample_period_s <= limits.max_sample_period_s)) {
+      throw UsageError("sample period " + Num(*format.sample_period_s) + " s: expected a number in (0, " +
+                       Num(limits.max_sample_period_s) + "] seconds");
+    }
+    if (!(std::abs(format.t0_s) <= limits.max_abs_time_s)) {
+      throw UsageError("t0 " + Num(format.t0_s) + " s: expected a finite time within ±" +
+                       Num(limits.max_abs_time_s) + " s");
+    }
+    expected_ = per_line_ ? "one state per line: 0, 1, a probability in [0, 1], or ? for unknown"
+                          : "\"t s\": time in seconds and a state 0, 1 or a probability in [0, 1]";
+  }
+
+  // One line without its '\n'; line numbers start at 1.
+  void Add(std::string_view raw, size_t line_no) {
+    std::string_view line = raw;
+    if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    line = Trim(line);
+    if (line.empty()) return;
+
+    double t = 0.0;
+    std::string_view state_token = line;
+    if (!per_line_) {
+      const size_t gap = line.find_first_of(" \t,");
+      if (gap == std::string_view::npos) BadLine(source_, line_no, raw, expected_);
+      if (!ParseNumber(line.substr(0, gap), t)) BadLine(source_, line_no, raw, expected_);
+      if (!(std::abs(t) <= limits_.max_abs_time_s)) {
+        BadLine(source_, line_no, raw, "a time within ±" + Num(limits_.max_abs_time_s) + " s");
+      }
+      state_token = Trim(line.substr(gap + 1));
+      if (!state_token.empty() && state_token.front() == ',') state_token = Trim(state_token.substr(1));
+      if (!tl_.times_s.empty() && !(t > tl_.times_s.back())) {
+        BadLine(source_, line_no, raw,
+                "times that strictly increase (previous time " + std::to_string(tl_.times_s.back()) + ")");
+      }
+    } else {
+      t = format_.t0_s + *format_.sample_period_s * static_cast<double>(tl_.times_s.size());
+      if (!(std::abs(t) <= limits_.max_abs_time_s)) {
+        BadLine(source_, line_no, raw,
+                "at most as many samples as fit within ±" + Num(limits_.max_abs_time_s) +
+                    " s at this sample period (this one is at " + Num(t) + " s)");
+      }
+    }
+    double value = 0.0;
+    if (per_line_ && state_token == "?") {
+      value = std::numeric_limits<double>::quiet_NaN();
+    } else if (!ParseNumber(state_token, value) || value < 0.0 || value > 1.0) {
+      BadLine(source_, line_no, raw, expected_);
+    }
+    if (value != 0.0 && value != 1.0 && !std::isnan(value)) tl_.binary = false;
+    tl_.times_s.push_back(t);
+    tl_.values.push_back(value);
+  }
+
+  Timeline Finish() {
+    if (tl_.times_s.empty()) {
+      throw DataError(source_ + ": no samples (the input is empty or holds only comments and blank lines); "
+                      "expected " + expected_);
+    }
+    if (per_line_) {
+      tl_.sample_period_s = format_.sample_period_s;
+      tl_.t0_s = format_.t0_s;
+    } else {
+      tl_.sample_period_s = DetectGrid(tl_.times_s);
+      tl_.t0_s = tl_.times_s.front();
+    }
+    return std::move(tl_);
+  }
+
+  [[noreturn]] void LineTooLong(size_t line_no) const {
+    throw DataError(source_ + ":" + std::to_string(line_no) + ": a line longer than " +
+                    std::to_string(limits_.max_line_bytes) + " bytes; expected " + expected_);
+  }
+
+ private:
+  std::string source_;
+  TimelineFormat format_;
+  TimelineLimits limits_;
+  bool per_line_;
+  std::string expected_;
+  Timeline tl_;
+};
+
 }  // namespace
 
-Timeline ParseTimeline(std::string_view text, const std::string& source,
-                       const TimelineFormat& format) {
-  Timeline tl;
-  const bool per_line = format.sample_period_s.has_value();
-  if (per_line && !(*format.sample_period_s > 0 && std::isfinite(*format.sample_period_s))) {
-    throw UsageError("sample period must be a positive number of seconds");
+Timeline ParseTimeline(std::string_view text, const std::string& source, const TimelineFormat& format,
+                       const TimelineLimits& limits) {
+  TimelineParser parser(source, format, limits);
+  if (text.size() > limits.max_bytes) {
+    throw DataError(source + ": " + std::to_string(text.size()) + " bytes, more than the " +
+                    std::to_string(limits.max_bytes) + " a timeline may hold");
   }
-  const char* expected =
-      per_line ? "one state per line: 0, 1, a probability in [0, 1], or ? for unknown"
-               : "\"t s\": time in seconds and a state 0, 1 or a probability in [0, 1]";
   size_t line_no = 0;
   size_t pos = 0;
   while (pos < text.size()) {
     size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
-    const std::string_view raw = text.substr(pos, end - pos);
-    pos = end + 1;
     ++line_no;
-    std::string_view line = raw;
-    if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    line = Trim(line);
-    if (line.empty()) continue;
-
-    double t = 0.0;
-    std::string_view state_token = line;
-    if (!per_line) {
-      const size_t gap = line.find_first_of(" \t,");
-      if (gap == std::string_view::npos) BadLine(source, line_no, raw, expected);
-      if (!ParseNumber(line.substr(0, gap), t)) BadLine(source, line_no, raw, expected);
-      state_token = Trim(line.substr(gap + 1));
-      if (!state_token.empty() && state_token.front() == ',') state_token = Trim(state_token.substr(1));
-      if (!tl.times_s.empty() && !(t > tl.times_s.back())) {
-        BadLine(source, line_no, raw,
-                "times that strictly increase (previous time " +
-                    std::to_string(tl.times_s.back()) + ")");
-      }
-    } else {
-      t = format.t0_s + *format.sample_period_s * static_cast<double>(tl.times_s.size());
-    }
-    double value = 0.0;
-    if (per_line && state_token == "?") {
-      value = std::numeric_limits<double>::quiet_NaN();
-    } else if (!ParseNumber(state_token, value) || value < 0.0 || value > 1.0) {
-      BadLine(source, line_no, raw, expected);
-    }
-    if (value != 0.0 && value != 1.0 && !std::isnan(value)) tl.binary = false;
-    tl.times_s.push_back(t);
-    tl.values.push_back(value);
+    if (end - pos > limits.max_line_bytes) parser.LineTooLong(line_no);
+    parser.Add(text.substr(pos, end - pos), line_no);
+    pos = end + 1;
   }
-  if (per_line) {
-    tl.sample_period_s = format.sample_period_s;
-    tl.t0_s = format.t0_s;
-  } else {
-    tl.sample_period_s = DetectGrid(tl.times_s);
-    tl.t0_s = tl.times_s.empty() ? 0.0 : tl.times_s.front();
-  }
-  return tl;
+  return parser.Finish();
 }
 
-Timeline ReadTimeline(const std::string& path, const TimelineFormat& format) {
-  const std::vector<uint8_t> bytes = ReadFileBytes(path, kMaxTimelineBytes);
-  return ParseTimeline(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
-                       path, format);
+Timeline ReadTimeline(const std::string& path, const TimelineFormat& format, const TimelineLimits& limits) {
+  TimelineParser parser(path, format, limits);  // option errors before opening anything
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw IoError(path + ": cannot open for reading: " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    throw IoError(path + ": is a directory, expected a timeline text file");
+  }
+  std::string line;  // the line being read (without '\n')
+  size_t line_no = 1;
+  uint64_t total = 0;
+  std::vector<char> chunk(size_t{1} << 16);
+  for (;;) {
+    const ssize_t r = ::read(fd, chunk.data(), chunk.size());
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      throw IoError(path + ": read error: " + std::strerror(errno));
+    }
+    if (r == 0) break;
+    const size_t got = static_cast<size_t>(r);
+    total += got;
+    if (total > limits.max_bytes) {
+      throw DataError(path + ": more than " + std::to_string(limits.max_bytes) +
+                      " bytes, the most a timeline may hold (read up to line " + std::to_string(line_no) + ")");
+    }
+    size_t pos = 0;
+    while (pos < got) {
+      const char* begin = chunk.data() + pos;
+      const void* nl = std::memchr(begin, '\n', got - pos);
+      const size_t n = nl ? static_cast<size_t>(static_cast<const char*>(nl) - begin) : got - pos;
+      if (line.size() + n > limits.max_line_bytes) parser.LineTooLong(line_no);
+      line.append(begin, n);
+      pos += n;
+      if (nl) {
+        parser.Add(line, line_no++);
+        line.clear();
+        ++pos;
+      }
+    }
+  }
+  if (!line.empty()) parser.Add(line, line_no);
+  return parser.Finish();
 }
 
 }  // namespace evermap::spectral

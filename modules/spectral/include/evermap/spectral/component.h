@@ -26,7 +26,9 @@ struct Component {
 
 inline constexpr double kStateThreshold = 0.5;
 
-inline double Clamp01(double p) { return std::clamp(p, 0.0, 1.0); }
+// p clamped to [0, 1]; a NaN (a time so far from t0 that the phases are
+// meaningless, e.g. 1e308 s) gives 0, so an estimate is never NaN.
+inline double Clamp01(double p) { return p >= 0.0 ? (p <= 1.0 ? p : 1.0) : 0.0; }
 inline bool StateOf(double estimate) { return estimate >= kStateThreshold; }
 
 // p(t) before clamping; `dt_s` is t − t0 in seconds.

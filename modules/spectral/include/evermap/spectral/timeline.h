@@ -9,6 +9,16 @@
 //     t0); "?" marks an unknown sample, which is a gap, never a 0.
 // A malformed line is a DataError naming the file, the line number, the text
 // and what was expected.
+//
+// Bounded input (TimelineLimits): the file is read in chunks and parsed as it
+// comes, so an endless or huge stream (/dev/zero, a runaway pipe) stops at
+// the first line longer than max_line_bytes or once max_bytes were read,
+// with an error naming the file (and the line). Times must be finite and
+// within ±max_abs_time_s (about ±3170 years around the time origin); a grid
+// needs a finite sample period in (0, max_sample_period_s] and a finite t0
+// in range (UsageError otherwise: they come from the command line). A
+// timeline without any sample (empty, or only comments and blank lines) is a
+// DataError: no model can be fitted from it.
 #pragma once
 
 #include <cstdint>
@@ -37,9 +47,17 @@ struct TimelineFormat {
   double t0_s = 0.0;
 };
 
+struct TimelineLimits {
+  uint64_t max_bytes = uint64_t{1} << 30;  // 1 GiB: a year at 1 Hz in "t s" lines is ~0.5 GiB
+  size_t max_line_bytes = 4096;
+  double max_abs_time_s = 1e11;
+  double max_sample_period_s = 1e9;  // about 31.7 years
+};
+
 Timeline ParseTimeline(std::string_view text, const std::string& source,
-                       const TimelineFormat& format);
-// Reads and parses a file (IoError if unreadable).
-Timeline ReadTimeline(const std::string& path, const TimelineFormat& format);
+                       const TimelineFormat& format, const TimelineLimits& limits = {});
+// Reads and parses a file as it is read (IoError if unreadable).
+Timeline ReadTimeline(const std::string& path, const TimelineFormat& format,
+                      const TimelineLimits& limits = {});
 
 }  // namespace evermap::spectral
