@@ -2,6 +2,8 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
   SOURCES
     app_context.cpp
     experiment_command.cpp
+    experiment_table1_command.cpp
+    localisation_output.cpp
     localise_command.cpp
     main.cpp
     map_command.cpp
@@ -10,6 +12,8 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     navigate_command.cpp
     navigation_report.cpp
     orders_arg.cpp
+    pipeline_configs.cpp
+    places_command.cpp
     rawlog_command.cpp
     rawlog_report.cpp
     spectral_command.cpp

@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "evermap/core/logging.h"
 
@@ -18,14 +20,35 @@ struct AppContext {
 
   // Progress lines only on a terminal and when not --quiet.
   bool ShowProgress() const;
-  // Called once the command line is parsed.
-  void ApplyFlags() { logger.set_level(LogLevelFromFlags(verbose, quiet)); }
+  // Called once the command line is parsed, before the command runs.
+  void ApplyFlags() {
+    logger.set_level(LogLevelFromFlags(verbose, quiet));
+    CheckDeclaredFiles();
+  }
+
+  // The output policy (core/output_policy.h). Each command declares its
+  // path options once, where it adds them: Reads (inputs), Writes (output
+  // files) and OwnsBundle (a map bundle it builds or updates, also read).
+  // Each returns its argument. Once the command line is parsed, the declared
+  // options that were given are checked together (CheckDeclaredFiles): an
+  // output that is the same file as an input, or lies inside a map bundle
+  // the command does not own, is a UsageError (exit 2) before any work.
+  CLI::Option* Reads(CLI::Option* option);
+  CLI::Option* Writes(CLI::Option* option);
+  CLI::Option* OwnsBundle(CLI::Option* option);
+  void CheckDeclaredFiles() const;
+
+ private:
+  enum class FileRole { kInput, kOutput, kOwnedBundle };
+  std::vector<std::pair<CLI::Option*, FileRole>> declared_files_;
 };
 
 // Flags several subcommands share, with the same names and help everywhere.
-void AddIniOption(CLI::App& cmd, std::string& path, const std::string& what);
+// (AddIniOption and AddOutputOption return the option for AppContext::Reads
+// and ::Writes.)
+CLI::Option* AddIniOption(CLI::App& cmd, std::string& path, const std::string& what);
 void AddJsonFlag(CLI::App& cmd, bool& json);
-void AddOutputOption(CLI::App& cmd, std::string& path, const std::string& what, bool required);
+CLI::Option* AddOutputOption(CLI::App& cmd, std::string& path, const std::string& what, bool required);
 
 // Subcommand groups, one file each.
 void AddRawlogCommands(CLI::App& root, AppContext& ctx);

@@ -15,6 +15,7 @@
 #include "evermap/eval/episodic_report.h"
 #include "evermap/eval/episodic_summary.h"
 #include "evermap/navigation/navigation_config.h"
+#include "experiment_table1_command.h"
 #include "map_input.h"
 #include "sim_common.h"
 
@@ -112,6 +113,7 @@ void RunEpisodic(const EpisodicArgs& a, AppContext& ctx) {
 void AddExperimentCommands(CLI::App& root, AppContext& ctx) {
   auto* experiment = root.add_subcommand("experiment", "The papers' experiments, end to end, with a report");
   experiment->require_subcommand(1);
+  AddTable1Command(*experiment, ctx);
   auto args = std::make_shared<EpisodicArgs>();
   auto* cmd = experiment->add_subcommand(
       "episodic", "Dayoub et al.'s episodic navigation experiment: static vs adaptive map, weeks of runs");
@@ -129,7 +131,8 @@ void AddExperimentCommands(CLI::App& root, AppContext& ctx) {
   AddIniOption(*cmd, args->ini, "map pipeline and vision sections, e.g. ini/map.ini");
   cmd->add_option("--navigation-ini", args->navigation_ini, "e.g. ini/navigation.ini")->type_name("FILE");
   cmd->add_option("--sim-ini", args->sim_ini, "e.g. ini/sim.ini")->type_name("FILE");
-  AddOutputOption(*cmd, args->output, "Output folder (report.md, runs.csv, summary.json, PNGs)", true);
+  ctx.Writes(AddOutputOption(*cmd, args->output, "Output folder (report.md, runs.csv, summary.json, PNGs)", true));
+  for (const char* input : {"--world", "--ini", "--navigation-ini", "--sim-ini"}) ctx.Reads(cmd->get_option(input));
   cmd->callback([args, &ctx, cmd] {
     args->command = "evermap experiment episodic";
     for (const CLI::Option* o : cmd->get_options()) {

@@ -103,15 +103,16 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
 void AddLocaliseCommands(CLI::App& root, AppContext& ctx) {
   auto args = std::make_shared<LocaliseArgs>();
   auto* cmd = root.add_subcommand("localise", "Localise every panorama of a rawlog in a map");
-  cmd->add_option("--map", args->map, "Map bundle directory (*.evmap)")
-      ->required()
-      ->type_name("DIR");
+  ctx.Reads(cmd->add_option("--map", args->map, "Map bundle directory (*.evmap)")
+                ->required()
+                ->type_name("DIR"));
   AddRawlogInput(*cmd, args->rawlog, "Rawlog with the query panoramas");
-  AddIniOption(*cmd, args->ini, "map pipeline and vision sections, e.g. ini/map.ini");
+  ctx.Reads(cmd->get_option("--rawlog"));
+  ctx.Reads(AddIniOption(*cmd, args->ini, "map pipeline and vision sections, e.g. ini/map.ini"));
   cmd->add_option("--mode", args->mode,
                   "Reference views: static (teach) | adaptive (LTM); default [map_localise] mode")
       ->check(CLI::IsMember({"static", "adaptive"}));
-  cmd->add_option("--csv", args->csv, "Also write the results as CSV")->type_name("FILE");
+  ctx.Writes(cmd->add_option("--csv", args->csv, "Also write the results as CSV")->type_name("FILE"));
   cmd->add_option("--label", args->label, "Sensor label of the panoramas")->capture_default_str();
   AddJsonFlag(*cmd, args->json);
   cmd->callback([args, &ctx] { RunLocalise(*args, ctx); });

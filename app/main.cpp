@@ -1,12 +1,19 @@
 // The `evermap` command line: parses flags, runs one subcommand, and maps
-// errors to exit codes (0 ok, 1 runtime/data error, 2 usage error).
+// errors to exit codes (0 ok, 1 runtime/data error, 2 usage error; 130/143
+// when SIGINT/SIGTERM ended it, after removing its temporary files). A
+// failed write to stdout or stderr (a full disk, a closed pipe: SIGPIPE is
+// ignored so that it shows as EPIPE) turns exit 0 into exit 1.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include "app_context.h"
+#include "places_command.h"
 #include "evermap/core/error.h"
+#include "evermap/core/signal_cleanup.h"
+#include "evermap/core/std_streams.h"
 
 #ifndef EVERMAP_VERSION
 #define EVERMAP_VERSION "unknown"
@@ -41,9 +48,7 @@ void AddHelpCommand(CLI::App& root) {
   });
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int RunEvermap(int argc, char** argv) {
   evermap::app::AppContext ctx;
   CLI::App root(
       "evermap: long-term mapping, localisation and navigation for service robots in changing "
@@ -64,6 +69,7 @@ int main(int argc, char** argv) {
   evermap::app::AddMapCommands(root, ctx);
   evermap::app::AddLocaliseCommands(root, ctx);
   evermap::app::AddTemporalCommands(root, ctx);
+  evermap::app::AddPlacesCommands(root, ctx);
   evermap::app::AddNavigationCommands(root, ctx);
   evermap::app::AddExperimentCommands(root, ctx);
 
@@ -89,4 +95,17 @@ int main(int argc, char** argv) {
     return Code(ExitCode::kRuntimeError);
   }
   return ctx.exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  evermap::InstallSignalCleanup();
+  std::signal(SIGPIPE, SIG_IGN);
+  const int code = RunEvermap(argc, argv);
+  if (const auto problem = evermap::FlushStandardStreams()) {
+    std::fprintf(stderr, "evermap: error: %s\n", problem->c_str());
+    return code == 0 ? Code(ExitCode::kRuntimeError) : code;
+  }
+  return code;
 }

@@ -9,6 +9,7 @@
 
 #include "app_context.h"
 #include "evermap/core/error.h"
+#include "evermap/core/file_lock.h"
 #include "evermap/core/text.h"
 #include "evermap/core/time.h"
 #include "evermap/map/daily_update.h"
@@ -29,9 +30,27 @@ struct BuildArgs {
   std::string output;
   std::string label = "PANO";
   bool json = false;
+  bool wait = false;
 };
 
+// Held for the whole load-modify-save (map_bundle.h, "Writers and readers").
+FileLock LockForUpdate(const std::string& bundle, bool wait, AppContext& ctx) {
+  FileLockOptions options;
+  options.wait = wait;
+  options.on_wait = [&](const std::string& holder) {
+    ctx.logger.Warn(bundle + " is locked by " + holder + "; waiting for it (--wait)");
+  };
+  return map::LockBundle(bundle, options);
+}
+
+void AddWaitFlag(CLI::App& cmd, bool& wait) {
+  cmd.add_flag("--wait", wait,
+               "If another evermap command is updating the bundle, wait for it instead of failing");
+}
+
 void RunBuild(const BuildArgs& a, AppContext& ctx) {
+  map::CheckBundleReplaceable(a.output);  // before the work, not after it
+  const FileLock lock = LockForUpdate(a.output, a.wait, ctx);
   const MapConfig config = LoadMapConfig(a.ini);
   io::RawlogSource source = OpenRawlog(a.rawlog);
   const map::KeyframeRead read =
@@ -91,10 +110,13 @@ struct UpdateArgs {
   std::string ini;
   std::string label = "PANO";
   bool json = false;
+  bool wait = false;
 };
 
 void RunUpdate(const UpdateArgs& a, AppContext& ctx) {
   const MapConfig config = LoadMapConfig(a.ini);
+  map::LocateBundle(a.map);  // a missing bundle is reported before any lock file is made
+  const FileLock lock = LockForUpdate(a.map, a.wait, ctx);
   map::HybridMap hybrid = map::LoadBundle(a.map);
   const vision::EquirectCamera camera = MapCamera(hybrid, a.map);
   if (config.camera && !(*config.camera == camera)) {
@@ -137,6 +159,7 @@ void RunUpdate(const UpdateArgs& a, AppContext& ctx) {
                        {"matches", r.adaptive_matches},
                        {"static_matches", r.static_matches},
                        {"yaw_deg", vision::RadToDeg(r.yaw_rad)},
+                       {"views_used", n.views_used},
                        {"matched_stored", n.matched_stored},
                        {"added", r.added},
                        {"promoted", r.promoted},
@@ -183,8 +206,10 @@ void AddMapCommands(CLI::App& root, AppContext& ctx) {
   auto* b =
       map_cmd->add_subcommand("build", "Teach: build a map from a run's panoramas and odometry");
   AddRawlogInput(*b, build->rawlog, "Teach run rawlog");
-  AddIniOption(*b, build->ini, "map pipeline and vision sections, e.g. ini/map.ini");
-  AddOutputOption(*b, build->output, "Map bundle directory to write (*.evmap)", true);
+  ctx.Reads(b->get_option("--rawlog"));
+  ctx.Reads(AddIniOption(*b, build->ini, "map pipeline and vision sections, e.g. ini/map.ini"));
+  ctx.OwnsBundle(AddOutputOption(*b, build->output, "Map bundle directory to write (*.evmap)", true));
+  AddWaitFlag(*b, build->wait);
   b->add_option("--label", build->label, "Sensor label of the panoramas")->capture_default_str();
   AddJsonFlag(*b, build->json);
   b->callback([build, &ctx] { RunBuild(*build, ctx); });
@@ -192,11 +217,13 @@ void AddMapCommands(CLI::App& root, AppContext& ctx) {
   auto update = std::make_shared<UpdateArgs>();
   auto* u = map_cmd->add_subcommand("update",
                                     "Daily update (sleep): adapt the nodes' views to a day's run");
-  u->add_option("--map", update->map, "Map bundle directory (*.evmap), updated in place")
-      ->required()
-      ->type_name("DIR");
+  ctx.OwnsBundle(u->add_option("--map", update->map, "Map bundle directory (*.evmap), updated in place")
+                     ->required()
+                     ->type_name("DIR"));
   AddRawlogInput(*u, update->rawlog, "The day's rawlog");
-  AddIniOption(*u, update->ini, "map pipeline and vision sections, e.g. ini/map.ini");
+  ctx.Reads(u->get_option("--rawlog"));
+  ctx.Reads(AddIniOption(*u, update->ini, "map pipeline and vision sections, e.g. ini/map.ini"));
+  AddWaitFlag(*u, update->wait);
   u->add_option("--label", update->label, "Sensor label of the panoramas")->capture_default_str();
   AddJsonFlag(*u, update->json);
   u->callback([update, &ctx] { RunUpdate(*update, ctx); });

@@ -131,11 +131,11 @@ void AddMapInspectCommands(CLI::App& map_command, AppContext& ctx) {
   auto* exp = map_command.add_subcommand(
       "export", "Export a map bundle for inspection: JSON summary, MRPT .graph, .3Dscene (nodes, edges, LTM "
                 "features on spheres coloured by memory stage) or PNG top view");
-  exp->add_option("--map", export_args->map, "Map bundle directory (*.evmap)")->required()->type_name("DIR");
+  ctx.Reads(exp->add_option("--map", export_args->map, "Map bundle directory (*.evmap)")->required()->type_name("DIR"));
   exp->add_option("--format", export_args->format, "What to write")
       ->required()
       ->check(CLI::IsMember({"json", "graph", "3dscene", "png"}));
-  AddOutputOption(*exp, export_args->output, "File to write (atomically)", /*required=*/true);
+  ctx.Writes(AddOutputOption(*exp, export_args->output, "File to write (atomically)", /*required=*/true));
   exp->add_option("--sphere-radius-m", export_args->sphere_radius_m,
                   "3dscene: radius of the feature spheres around the nodes")
       ->check(CLI::Range(0.01, 100.0));

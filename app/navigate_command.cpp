@@ -206,6 +206,10 @@ void AddNavigationCommands(CLI::App& root, AppContext& ctx) {
       ->type_name("FILE");
   cmd->add_option("--seed", args->seed, "Seed of the start offset, odometry and sensor noise")->capture_default_str();
   AddJsonFlag(*cmd, args->json);
+  for (const char* input : {"--map", "--sim", "--taught", "--ini", "--navigation-ini", "--sim-ini"}) {
+    ctx.Reads(cmd->get_option(input));
+  }
+  for (const char* output : {"--record", "--csv", "--png"}) ctx.Writes(cmd->get_option(output));
   cmd->callback([args, &ctx] { RunNavigate(*args, ctx); });
 
   auto hargs = std::make_shared<HeadingArgs>();
@@ -222,6 +226,8 @@ void AddNavigationCommands(CLI::App& root, AppContext& ctx) {
   heading->add_option("--csv", hargs->csv, "Write the heading per panorama as CSV")->type_name("FILE");
   heading->add_option("--label", hargs->label, "Sensor label of the panoramas")->capture_default_str();
   AddJsonFlag(*heading, hargs->json);
+  for (const char* input : {"--map", "--rawlog", "--ini", "--navigation-ini"}) ctx.Reads(heading->get_option(input));
+  ctx.Writes(heading->get_option("--csv"));
   heading->callback([hargs, &ctx] { RunHeading(*hargs, ctx); });
 }
 

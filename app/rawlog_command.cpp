@@ -67,10 +67,10 @@ void AddRawlogCommands(CLI::App& root, AppContext& ctx) {
       "info",
       "Decode every entry of a rawlog (either format, gzip or not) and report its contents; "
       "exit 1 if it is truncated or corrupt, naming the entry and byte offset");
-  info->add_option("FILE", args->rawlog, "Rawlog file")->required()->type_name("FILE");
-  AddIniOption(*info, args->ini, "[rawlog_reader] section, e.g. ini/rawlog.ini");
+  ctx.Reads(info->add_option("FILE", args->rawlog, "Rawlog file")->required()->type_name("FILE"));
+  ctx.Reads(AddIniOption(*info, args->ini, "[rawlog_reader] section, e.g. ini/rawlog.ini"));
   AddJsonFlag(*info, args->json);
-  AddOutputOption(*info, args->output, "Write the report to this file instead of stdout", false);
+  ctx.Writes(AddOutputOption(*info, args->output, "Write the report to this file instead of stdout", false));
   info->callback([args, &ctx] { RunInfo(*args, ctx); });
 }
 

@@ -138,21 +138,22 @@ void AddSimCommands(CLI::App& root, AppContext& ctx) {
 
   auto render = std::make_shared<RenderArgs>();
   auto* r = sim->add_subcommand("render", "Render the panorama (and RGB-D view) at a time and pose");
-  r->add_option("--world", render->world, "World file or name")->capture_default_str();
+  ctx.Reads(r->add_option("--world", render->world, "World file or name")->capture_default_str());
   r->add_option("--at", render->at, "Time, UTC (e.g. 2026-11-03T10:00)")->required()->type_name("TIME");
   r->add_option("--pose", render->pose, "Robot pose x,y,yaw_deg")->required()->type_name("X,Y,YAW");
-  AddIniOption(*r, render->ini, "[sim_*] sections");
-  AddOutputOption(*r, render->output, "Panorama PNG to write", true);
-  r->add_option("--rgbd", render->rgbd_output, "Also write the RGB-D colour image (PNG)")->type_name("FILE");
-  r->add_option("--depth", render->depth_output, "Also write the RGB-D depth (16-bit PNG, mm)")->type_name("FILE");
+  ctx.Reads(AddIniOption(*r, render->ini, "[sim_*] sections"));
+  ctx.Writes(AddOutputOption(*r, render->output, "Panorama PNG to write", true));
+  ctx.Writes(r->add_option("--rgbd", render->rgbd_output, "Also write the RGB-D colour image (PNG)")->type_name("FILE"));
+  ctx.Writes(
+      r->add_option("--depth", render->depth_output, "Also write the RGB-D depth (16-bit PNG, mm)")->type_name("FILE"));
   r->callback([render] { RunRender(*render); });
 
   auto world = std::make_shared<WorldArgs>();
   auto* w = sim->add_subcommand("world", "Describe the world; export it as a .3Dscene and a floor plan");
-  w->add_option("--world", world->world, "World file or name")->capture_default_str();
+  ctx.Reads(w->add_option("--world", world->world, "World file or name")->capture_default_str());
   w->add_option("--at", world->at, "Time of the exported state, UTC")->capture_default_str()->type_name("TIME");
-  w->add_option("--export", world->scene_output, "MRPT 3D scene to write (.3Dscene)")->type_name("FILE");
-  w->add_option("--plan", world->plan_output, "Floor plan PNG to write")->type_name("FILE");
+  ctx.Writes(w->add_option("--export", world->scene_output, "MRPT 3D scene to write (.3Dscene)")->type_name("FILE"));
+  ctx.Writes(w->add_option("--plan", world->plan_output, "Floor plan PNG to write")->type_name("FILE"));
   AddJsonFlag(*w, world->json);
   w->callback([world] { RunWorld(*world); });
 

@@ -91,17 +91,17 @@ void RunRecord(const RecordArgs& a, AppContext& ctx) {
 void AddSimRecordCommand(CLI::App& sim, AppContext& ctx) {
   auto args = std::make_shared<RecordArgs>();
   auto* cmd = sim.add_subcommand("record", "Record a simulated run as an MRPT rawlog");
-  cmd->add_option("--world", args->world, "World file, or a name N for ini/worlds/N.ini")
-      ->capture_default_str()
-      ->type_name("W");
+  ctx.Reads(cmd->add_option("--world", args->world, "World file, or a name N for ini/worlds/N.ini")
+                ->capture_default_str()
+                ->type_name("W"));
   cmd->add_option("--scenario", args->scenario, "teach (one operator-driven loop), route (one loop a day), "
                                                 "patrol (the places every patrol period)")
       ->required()
       ->check(CLI::IsMember({"teach", "route", "patrol"}));
   cmd->add_option("--start", args->start, "Start time, UTC (e.g. 2026-11-02T08:00)")->required()->type_name("TIME");
   cmd->add_option("--days", args->days, "Days to record (route, patrol)")->capture_default_str();
-  AddIniOption(*cmd, args->ini, "[sim_*] sections; default: built-in values as in ini/sim.ini");
-  AddOutputOption(*cmd, args->output, "Rawlog to write", true);
+  ctx.Reads(AddIniOption(*cmd, args->ini, "[sim_*] sections; default: built-in values as in ini/sim.ini"));
+  ctx.Writes(AddOutputOption(*cmd, args->output, "Rawlog to write", true));
   AddJsonFlag(*cmd, args->json);
   cmd->callback([args, &ctx] { RunRecord(*args, ctx); });
 }

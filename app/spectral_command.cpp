@@ -7,12 +7,14 @@
 #include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "app_context.h"
 #include "evermap/core/atomic_file.h"
 #include "evermap/core/error.h"
 #include "evermap/core/text.h"
 #include "evermap/spectral/model_scoring.h"
+#include "evermap/spectral/timeline.h"
 #include "spectral_common.h"
 
 namespace evermap::app {
@@ -25,8 +27,8 @@ struct TimelineArgs {
 };
 
 void AddTimelineOptions(CLI::App& cmd, TimelineArgs& a, const std::string& flag,
-                        const std::string& what) {
-  cmd.add_option(flag, a.input, what)->required()->type_name("FILE");
+                        const std::string& what, AppContext& ctx) {
+  ctx.Reads(cmd.add_option(flag, a.input, what)->required()->type_name("FILE"));
   cmd.add_option("--sample-period", a.sample_period_s,
                  "Seconds between samples when the file has one state per line (0, 1, p or ?)")
       ->type_name("S");
@@ -102,16 +104,25 @@ std::vector<double> QueryTimes(const PredictArgs& a) {
         throw DataError(a.times + ":" + std::to_string(no) + ": \"" + line +
                         "\": expected a time in seconds");
       }
-      if ((fields >> rest) || !std::isfinite(t)) {
+      if ((fields >> rest) || !(std::abs(t) <= spectral::TimelineLimits{}.max_abs_time_s)) {
         throw DataError(a.times + ":" + std::to_string(no) + ": \"" + line +
-                        "\": expected one time in seconds per line");
+                        "\": expected one finite time in seconds within ±1e11 s per line");
       }
       times.push_back(t);
     }
     return times;
   }
   if (!a.from || !a.to || !a.step) throw UsageError("give --times FILE or all of --from, --to, --step");
-  if (!(*a.step > 0) || *a.to < *a.from) throw UsageError("need --step > 0 and --to >= --from");
+  const double max_abs = spectral::TimelineLimits{}.max_abs_time_s;
+  for (const auto& [name, value] : {std::pair<const char*, double>{"--from", *a.from}, {"--to", *a.to}}) {
+    if (!(std::abs(value) <= max_abs)) {
+      char shown[32];
+      std::snprintf(shown, sizeof shown, "%g", value);
+      throw UsageError(std::string(name) + " " + shown + ": expected a finite time within ±1e11 s");
+    }
+  }
+  if (!(*a.step > 0) || !std::isfinite(*a.step)) throw UsageError("--step: expected a finite number of seconds > 0");
+  if (*a.to < *a.from) throw UsageError("need --to >= --from");
   const double n = std::floor((*a.to - *a.from) / *a.step);
   if (n > 1e8) throw UsageError("--from/--to/--step would give more than 10^8 times");
   for (int64_t i = 0; i <= static_cast<int64_t>(n); ++i) times.push_back(*a.from + i * *a.step);
@@ -201,26 +212,26 @@ void AddSpectralCommands(CLI::App& root, AppContext& ctx) {
 
   auto fit_args = std::make_shared<FitArgs>();
   auto* fit = group->add_subcommand("fit", "Fit a model to a timeline and save it (*.fre)");
-  AddTimelineOptions(*fit, fit_args->timeline, "--input", "Timeline: \"t s\" lines, or one state per line with --sample-period");
+  AddTimelineOptions(*fit, fit_args->timeline, "--input", "Timeline: \"t s\" lines, or one state per line with --sample-period", ctx);
   fit->add_option("--kind", fit_args->kind, "uniform (FFT, lossless) or nonuniform")
       ->check(CLI::IsMember({"uniform", "nonuniform"}))
       ->capture_default_str();
   fit->add_option("--order", fit_args->order, "Number of periodic components")
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();
-  AddIniOption(*fit, fit_args->ini, "[spectral_uniform] / [spectral_nonuniform], e.g. ini/spectral.ini");
-  AddOutputOption(*fit, fit_args->output, "Model file to write", /*required=*/true);
+  ctx.Reads(AddIniOption(*fit, fit_args->ini, "[spectral_uniform] / [spectral_nonuniform], e.g. ini/spectral.ini"));
+  ctx.Writes(AddOutputOption(*fit, fit_args->output, "Model file to write", /*required=*/true));
   AddJsonFlag(*fit, fit_args->json);
   fit->callback([fit_args, &ctx] { RunFit(*fit_args, ctx); });
 
   auto predict_args = std::make_shared<PredictArgs>();
   auto* predict = group->add_subcommand("predict", "Print \"t p\" lines: the model's probability at each time");
-  predict->add_option("--model", predict_args->model, "Model file")->required()->type_name("FILE");
-  predict->add_option("--times", predict_args->times, "File with one time (s) per line")->type_name("FILE");
+  ctx.Reads(predict->add_option("--model", predict_args->model, "Model file")->required()->type_name("FILE"));
+  ctx.Reads(predict->add_option("--times", predict_args->times, "File with one time (s) per line")->type_name("FILE"));
   predict->add_option("--from", predict_args->from, "First time (s)")->type_name("T");
   predict->add_option("--to", predict_args->to, "Last time (s)")->type_name("T");
   predict->add_option("--step", predict_args->step, "Step (s)")->type_name("S");
-  AddOutputOption(*predict, predict_args->output, "Write the lines to this file", false);
+  ctx.Writes(AddOutputOption(*predict, predict_args->output, "Write the lines to this file", false));
   predict->callback([predict_args] { RunPredict(*predict_args); });
 
   auto info_model = std::make_shared<std::string>();

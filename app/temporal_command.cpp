@@ -20,29 +20,15 @@
 #include "evermap/temporal/map_builder.h"
 #include "evermap/temporal/place_measures.h"
 #include "evermap/temporal/range_frames.h"
+#include "localisation_output.h"
 #include "orders_arg.h"
+#include "pipeline_configs.h"
 #include "source_arg.h"
 
 namespace evermap::app {
 namespace {
 
 using namespace evermap::temporal;
-
-struct TemporalConfig {
-  OctreeOptions octree;
-  RegistrationOptions registration;
-  LocalisationOptions localisation;
-};
-
-TemporalConfig LoadTemporalConfig(const std::string& path) {
-  TemporalConfig c;
-  config::OptionsFile(path)
-      .Read("temporal_octree", c.octree)
-      .Read("temporal_registration", c.registration)
-      .Read("temporal_localisation", c.localisation)
-      .Finish();
-  return c;
-}
 
 void PrintMemory(const PlaceMap& p) {
   const MemoryReport m = Measure(p);
@@ -161,23 +147,11 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
         if (t.order_index == 0) progress.Update(++scored);
         csv += eval::LocalisationCsvRow(t);
         if (ctx.verbose == 0 && ctx.quiet) return;
-        std::string line = FormatIsoUtc(t.stamp) + " order " + std::to_string(t.order) + ": " + t.chosen;
-        if (!t.truth.empty()) line += std::string(" (truth ") + t.truth + (t.correct() ? ", ok)" : ", WRONG)");
-        line += " d =";
-        for (const double d : t.distances) line += " " + FormatFixed(d, 3);
-        std::cout << line << "\n";
+        std::cout << TrialLine(t, 3) << "\n";
       });
   progress.Finish();
   if (report.frames == 0) throw DataError(a.rawlog.path + ": no range frames");
-  std::cout << "error rate per order over " << report.frames << " frames:\n";
-  for (const eval::OrderErrors& e : report.per_order) {
-    if (e.labelled == 0) {
-      std::cout << "  order " << e.order << ": no labelled frames\n";
-    } else {
-      std::cout << "  order " << e.order << ": " << e.errors << "/" << e.labelled << " = " << FormatFixed(e.rate(), 3)
-                << "\n";
-    }
-  }
+  PrintErrorRates(report);
   if (!a.csv.empty()) {
     WriteFileAtomically(a.csv, csv);
     std::cout << "wrote " << a.csv << "\n";
@@ -210,36 +184,39 @@ void AddTemporalCommands(CLI::App& root, AppContext& ctx) {
   auto build_args = std::make_shared<BuildArgs>();
   auto* build = group->add_subcommand("build", "Build a temporal map (.evtm) from a rawlog");
   AddRawlogInput(*build, build_args->rawlog, "Input rawlog (RGB-D or 2D scans with odometry)");
-  build->add_option("--places", build_args->places, "Places INI (one section per place: x_m, y_m, yaw_deg)")
-      ->required()->type_name("FILE");
-  AddIniOption(*build, build_args->ini, "[temporal_octree] / [temporal_registration], e.g. ini/temporal.ini");
+  ctx.Reads(build->get_option("--rawlog"));
+  ctx.Reads(build->add_option("--places", build_args->places, "Places INI (one section per place: x_m, y_m, yaw_deg)")
+      ->required()->type_name("FILE"));
+  ctx.Reads(AddIniOption(*build, build_args->ini, "[temporal_octree] / [temporal_registration], e.g. ini/temporal.ini"));
   build->add_option("--sensor", build_args->sensor, "Use only frames of this sensor label");
-  AddOutputOption(*build, build_args->output, "Output map (.evtm)", true);
+  ctx.Writes(AddOutputOption(*build, build_args->output, "Output map (.evtm)", true));
   build->callback([build_args, &ctx] { RunBuild(*build_args, ctx); });
 
   auto predict_args = std::make_shared<PredictArgs>();
   auto* predict = group->add_subcommand("predict", "Predict a place's map at a time and export it");
-  predict->add_option("--map", predict_args->map, "Temporal map (.evtm)")->required()->type_name("FILE");
+  ctx.Reads(predict->add_option("--map", predict_args->map, "Temporal map (.evtm)")->required()->type_name("FILE"));
   predict->add_option("--place", predict_args->place, "Place name")->required();
   predict->add_option("--at", predict_args->at, "Time, UTC (e.g. 2026-11-10T12:30)")->required()->type_name("TIME");
   predict->add_option("--order", predict_args->order, "Spectral order (default: the map's max_order)");
-  AddOutputOption(*predict, predict_args->output, "OctoMap binary tree (.bt, octovis)", false);
-  predict->add_option("--png", predict_args->png, "PNG slice of the predicted map")->type_name("FILE");
+  ctx.Writes(AddOutputOption(*predict, predict_args->output, "OctoMap binary tree (.bt, octovis)", false));
+  ctx.Writes(predict->add_option("--png", predict_args->png, "PNG slice of the predicted map")->type_name("FILE"));
   predict->add_option("--slice-z", predict_args->slice_z_m, "Height of the PNG slice in metres")
       ->capture_default_str();
-  predict->add_option("--3dscene", predict_args->scene, "MRPT .3Dscene of the occupied cells")->type_name("FILE");
-  predict->add_option("--dynamics", predict_args->dynamics, "PNG coloured by each cell's dominant period")
-      ->type_name("FILE");
+  ctx.Writes(
+      predict->add_option("--3dscene", predict_args->scene, "MRPT .3Dscene of the occupied cells")->type_name("FILE"));
+  ctx.Writes(predict->add_option("--dynamics", predict_args->dynamics, "PNG coloured by each cell's dominant period")
+                 ->type_name("FILE"));
   predict->callback([predict_args] { RunPredict(*predict_args); });
 
   auto loc_args = std::make_shared<LocaliseArgs>();
   auto* loc = group->add_subcommand("localise", "Recognise the place of every frame by occupancy (Hamming)");
-  loc->add_option("--map", loc_args->map, "Temporal map (.evtm)")->required()->type_name("FILE");
+  ctx.Reads(loc->add_option("--map", loc_args->map, "Temporal map (.evtm)")->required()->type_name("FILE"));
   AddRawlogInput(*loc, loc_args->rawlog, "Rawlog to localise");
+  ctx.Reads(loc->get_option("--rawlog"));
   loc->add_option("--order", loc_args->orders, "Orders to compare: 0..4, 2 or 0,2,4")->capture_default_str();
-  AddIniOption(*loc, loc_args->ini, "[temporal_registration] / [temporal_localisation], e.g. ini/temporal.ini");
+  ctx.Reads(AddIniOption(*loc, loc_args->ini, "[temporal_registration] / [temporal_localisation], e.g. ini/temporal.ini"));
   loc->add_option("--sensor", loc_args->sensor, "Use only frames of this sensor label");
-  loc->add_option("--csv", loc_args->csv, "Write per-frame results as CSV")->type_name("FILE");
+  ctx.Writes(loc->add_option("--csv", loc_args->csv, "Write per-frame results as CSV")->type_name("FILE"));
   loc->callback([loc_args, &ctx] { RunLocalise(*loc_args, ctx); });
 
   auto info_map = std::make_shared<std::string>();

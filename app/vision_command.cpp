@@ -282,13 +282,13 @@ void AddVisionCommands(CLI::App& root, AppContext& ctx) {
 
   auto features_args = std::make_shared<FeaturesArgs>();
   auto* features = group->add_subcommand("features", "Extract the features of a panorama and draw them");
-  features->add_option("IMAGE", features_args->image, "Equirectangular panorama")
-      ->required()
-      ->type_name("IMAGE");
-  AddOutputOption(*features, features_args->output,
-                  "Image to write with the features drawn (.png, .jpg, .bmp), blue weak to red strong",
-                  /*required=*/false);
-  AddIniOption(*features, features_args->ini, "[vision_camera], [vision_features], e.g. ini/vision.ini");
+  ctx.Reads(features->add_option("IMAGE", features_args->image, "Equirectangular panorama")
+                ->required()
+                ->type_name("IMAGE"));
+  ctx.Writes(AddOutputOption(*features, features_args->output,
+                             "Image to write with the features drawn (.png, .jpg, .bmp), blue weak to red strong",
+                             /*required=*/false));
+  ctx.Reads(AddIniOption(*features, features_args->ini, "[vision_camera], [vision_features], e.g. ini/vision.ini"));
   AddJsonFlag(*features, features_args->json);
   features->callback([features_args, &ctx] { RunFeatures(*features_args, ctx); });
 }

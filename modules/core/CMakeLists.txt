@@ -5,13 +5,17 @@ evermap_add_module(core
     src/container.cpp
     src/crc32.cpp
     src/error.cpp
+    src/file_lock.cpp
     src/ini.cpp
     src/logging.cpp
     src/option_table.cpp
     src/options.cpp
+    src/output_policy.cpp
     src/pose2d.cpp
     src/progress.cpp
     src/sha256.cpp
+    src/signal_cleanup.cpp
+    src/std_streams.cpp
     src/text.cpp
     src/time.cpp
   PUBLIC_DEPS

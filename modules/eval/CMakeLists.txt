@@ -10,10 +10,13 @@ evermap_add_module(eval
     src/episodic_schedule.cpp
     src/episodic_summary.cpp
     src/episodic_tables.cpp
+    src/feature_localisation.cpp
     src/order_evaluation.cpp
     src/place_labels.cpp
     src/run_capture.cpp
     src/sim_navigation.cpp
+    src/table1_experiment.cpp
+    src/table1_report.cpp
     src/taught_path.cpp
     src/temporal_localisation.cpp
   PUBLIC_DEPS

@@ -12,7 +12,9 @@ set(EVERMAP_EXPORT_SCENE_SOURCES
 evermap_add_module(export
   SOURCES
     ${EVERMAP_EXPORT_SCENE_SOURCES}
+    src/confusion_png.cpp
     src/feature_drawing.cpp
+    src/feature_place_drawing.cpp
     src/image_file.cpp
     src/legend.cpp
     src/map_export_options.cpp

@@ -7,6 +7,8 @@ evermap_add_module(temporal
     src/frame.cpp
     src/localisation.cpp
     src/map_builder.cpp
+    src/place_feature_frames.cpp
+    src/place_image.cpp
     src/place_map.cpp
     src/place_measures.cpp
     src/range_frames.cpp
@@ -24,4 +26,5 @@ evermap_add_module(temporal
   PRIVATE_DEPS
     evermap::io
     mrpt::obs
+    opencv_core
 )

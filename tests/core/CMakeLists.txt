@@ -3,12 +3,15 @@ evermap_add_test(core
     test_atomic_file.cpp
     test_byte_io.cpp
     test_container.cpp
+    test_file_lock.cpp
     test_ini.cpp
     test_option_table.cpp
     test_options.cpp
+    test_output_policy.cpp
     test_pose2d.cpp
     test_progress.cpp
     test_sha256.cpp
+    test_signal_cleanup.cpp
     test_text.cpp
     test_time.cpp
   DEPS evermap::core evermap::test_support

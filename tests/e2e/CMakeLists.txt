@@ -1,15 +1,22 @@
 evermap_add_test(e2e
   SOURCES
+    test_bounded_input_cli.cpp
+    test_bundle_lock_cli.cpp
     test_cli.cpp
     test_experiment_cli.cpp
     test_map_cli.cpp
     test_navigate_cli.cpp
+    test_places_cli.cpp
+    test_output_policy_cli.cpp
     test_rawlog_info_cli.cpp
+    test_signal_cli.cpp
     test_sim_cli.cpp
     test_spectral_cli.cpp
+    test_table1_cli.cpp
     test_temporal_cli.cpp
     test_vision_cli.cpp
-  DEPS evermap::test_support evermap::test_panoramas nlohmann_json::nlohmann_json
+  DEPS evermap::test_support evermap::test_panoramas evermap::test_store_fixtures evermap::map
+    nlohmann_json::nlohmann_json
     evermap::vision evermap::io opencv_core opencv_imgproc opencv_imgcodecs mrpt::opengl mrpt::obs
   LABELS e2e)
 add_dependencies(test_e2e evermap_cli)

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "evermap/core/error.h"
+#include "evermap/core/output_policy.h"
 
 namespace evermap {
 
@@ -86,9 +87,28 @@ void SyncDirectory(const std::string& dir, const std::string& path) {
 
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw UsageError("AtomicFileWriter: empty file name");
+  const PathKind kind = ClassifyPath(path_);
+  const bool stream_alias = IsStandardStreamAlias(path_) && kind != PathKind::kMissing;
+  if (kind == PathKind::kSpecial || stream_alias) {
+    // A device, FIFO or socket is the destination itself: write in place.
+    // So is what /dev/stdout & co. name, even a regular file (truncated,
+    // as a shell's `>` would); renaming would replace the alias itself.
+    const int flags = O_WRONLY | O_CLOEXEC | O_NOCTTY | (kind == PathKind::kRegular ? O_TRUNC : 0);
+    const int fd = ::open(path_.c_str(), flags);
+    if (fd < 0) throw IoError(ErrnoMessage("cannot open " + path_ + " for writing", errno));
+    fd_ = fd;
+    in_place_ = true;
+    return;
+  }
   const mode_t mode = TargetMode(path_);
   std::string tmpl = path_ + ".tmp.XXXXXX";
-  const int fd = ::mkostemp(tmpl.data(), O_CLOEXEC);
+  int fd = -1;
+  {
+    // No signal may end the process between creating and registering.
+    const CriticalSection no_exit_here;
+    fd = ::mkostemp(tmpl.data(), O_CLOEXEC);
+    if (fd >= 0) temp_guard_ = TempPathGuard(tmpl, TempPathGuard::Kind::kFile);
+  }
   if (fd < 0) {
     throw IoError(ErrnoMessage(
         "cannot create a temporary file in " + DirectoryOf(path_) + " to write " + path_, errno));
@@ -112,7 +132,9 @@ AtomicFileWriter::AtomicFileWriter(AtomicFileWriter&& other) noexcept
       fd_(std::exchange(other.fd_, -1)),
       committed_(std::exchange(other.committed_, false)),
       failed_(std::exchange(other.failed_, false)),
+      in_place_(std::exchange(other.in_place_, false)),
       bytes_written_(std::exchange(other.bytes_written_, 0)),
+      temp_guard_(std::move(other.temp_guard_)),
       buffer_(std::move(other.buffer_)) {
   other.buffer_.clear();
 }
@@ -125,7 +147,9 @@ AtomicFileWriter& AtomicFileWriter::operator=(AtomicFileWriter&& other) noexcept
     fd_ = std::exchange(other.fd_, -1);
     committed_ = std::exchange(other.committed_, false);
     failed_ = std::exchange(other.failed_, false);
+    in_place_ = std::exchange(other.in_place_, false);
     bytes_written_ = std::exchange(other.bytes_written_, 0);
+    temp_guard_ = std::move(other.temp_guard_);
     buffer_ = std::move(other.buffer_);
     other.buffer_.clear();
   }
@@ -141,6 +165,7 @@ void AtomicFileWriter::Discard() noexcept {
     ::unlink(temp_path_.c_str());
     temp_path_.clear();
   }
+  temp_guard_.Release();
 }
 
 void AtomicFileWriter::Write(std::span<const uint8_t> bytes) {
@@ -176,8 +201,9 @@ void AtomicFileWriter::WriteToFd(const uint8_t* data, size_t n) {
     if (w < 0) {
       if (errno == EINTR) continue;
       failed_ = true;
-      throw IoError(
-          ErrnoMessage("cannot write " + path_ + " (temporary file " + temp_path_ + ")", errno));
+      const int err = errno;
+      throw IoError(in_place_ ? ErrnoMessage("cannot write " + path_, err)
+                              : ErrnoMessage("cannot write " + path_ + " (temporary file " + temp_path_ + ")", err));
     }
     data += w;
     n -= static_cast<size_t>(w);
@@ -194,6 +220,16 @@ void AtomicFileWriter::Commit() {
   } catch (...) {
     failed_ = true;
     throw;
+  }
+  if (in_place_) {
+    // Nothing to sync or rename: the bytes went to the device or FIFO.
+    const int fd = std::exchange(fd_, -1);
+    if (::close(fd) != 0) {
+      failed_ = true;
+      throw IoError(ErrnoMessage("cannot close " + path_, errno));
+    }
+    committed_ = true;
+    return;
   }
   if (::fsync(fd_) != 0) {
     failed_ = true;
@@ -212,6 +248,7 @@ void AtomicFileWriter::Commit() {
   }
   committed_ = true;
   temp_path_.clear();
+  temp_guard_.Release();
   SyncDirectory(DirectoryOf(path_), path_);
 }
 
@@ -231,6 +268,10 @@ std::vector<uint8_t> ReadFileBytes(const std::string& path, uint64_t max_bytes) 
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw IoError(ErrnoMessage("cannot open " + path, errno));
   FdCloser closer(fd);
+  return ReadOpenFile(fd, path, max_bytes);
+}
+
+std::vector<uint8_t> ReadOpenFile(int fd, const std::string& path, uint64_t max_bytes) {
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw IoError(ErrnoMessage("cannot stat " + path, errno));
   if (S_ISDIR(st.st_mode)) throw IoError(ErrnoMessage("cannot read " + path, EISDIR));

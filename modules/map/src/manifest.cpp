@@ -60,6 +60,12 @@ std::string FormatManifest(const BundleManifest& m) {
   return j.dump(2) + "\n";
 }
 
+bool IsBundleManifest(std::string_view text) {
+  const json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+  return j.is_object() && j.contains("format") && j.at("format").is_string() &&
+         j.at("format").get<std::string>() == kFormatName;
+}
+
 BundleManifest ParseManifest(std::string_view text, const std::string& source_name) {
   json j;
   try {

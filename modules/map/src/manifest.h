@@ -21,5 +21,8 @@ std::string FormatManifest(const BundleManifest& manifest);
 // fields, a format version above kBundleFormatVersion, or a file list other
 // than exactly map.evmm, nodes.evmn and graph.graph.
 BundleManifest ParseManifest(std::string_view text, const std::string& source_name);
+// True if `text` is a JSON object whose "format" is that of a map bundle
+// (nothing else is checked: a damaged bundle is still a bundle).
+bool IsBundleManifest(std::string_view text);
 
 }  // namespace evermap::map::internal

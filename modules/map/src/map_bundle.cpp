@@ -3,20 +3,26 @@
 #include "evermap/map/map_bundle.h"
 
 #include <fcntl.h>
+#include <stdio.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
+#include <optional>
+#include <set>
 #include <system_error>
 
 #include "evermap/core/atomic_file.h"
 #include "evermap/core/container.h"
 #include "evermap/core/error.h"
 #include "evermap/core/sha256.h"
+#include "evermap/core/signal_cleanup.h"
 #include "evermap/core/time.h"
 #include "evermap/map/graph_file.h"
 #include "manifest.h"
@@ -32,9 +38,10 @@ using internal::kMapFileName;
 using internal::kNodesFileName;
 
 std::atomic<int> g_kill_step{0};
+std::atomic<int> g_kill_signal{SIGKILL};
 
 void Step(int step) {
-  if (g_kill_step.load() == step) ::raise(SIGKILL);
+  if (g_kill_step.load() == step) ::raise(g_kill_signal.load());
 }
 
 // The bundle path without trailing separators ("a.evmap/" -> "a.evmap").
@@ -82,6 +89,39 @@ std::vector<std::pair<fs::path, long>> Siblings(const fs::path& bundle, const st
   return out;
 }
 
+bool IsFormatFile(const std::string& name) {
+  static const std::set<std::string> kNames = {kManifestName, kMapFileName, kNodesFileName, kGraphFileName};
+  return kNames.contains(name);
+}
+
+// Files and folders of `bundle` that are not part of the format go into the
+// new version `tmp` too: hard links where possible (cheap, same file system),
+// copies otherwise. Nothing of the old bundle is changed.
+void KeepUnknownFiles(const fs::path& bundle, const fs::path& tmp) {
+  std::error_code ec;
+  for (fs::directory_iterator it(bundle, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (IsFormatFile(name)) continue;
+    const fs::path to = tmp / name;
+    std::error_code copy_ec;
+    fs::copy(it->path(), to,
+             fs::copy_options::recursive | fs::copy_options::copy_symlinks | fs::copy_options::create_hard_links,
+             copy_ec);
+    if (copy_ec) {
+      std::error_code ignored;
+      fs::remove_all(to, ignored);
+      copy_ec.clear();
+      fs::copy(it->path(), to, fs::copy_options::recursive | fs::copy_options::copy_symlinks, copy_ec);
+    }
+    if (copy_ec) {
+      throw IoError("cannot save " + bundle.string() + ": cannot keep " + it->path().string() +
+                    " (not a file of the bundle format) in the new version: " + copy_ec.message() +
+                    "; the bundle is unchanged");
+    }
+  }
+  if (ec) throw IoError("cannot save " + bundle.string() + ": cannot list it: " + ec.message());
+}
+
 // A file of the bundle, serialized and hashed.
 struct Written {
   std::string name;
@@ -105,12 +145,88 @@ const BundleFileInfo& Listed(const BundleManifest& manifest, const std::string& 
   throw DataError(name + " is not listed in the manifest");  // ParseManifest guarantees it is
 }
 
+bool SameInode(int fd, const fs::path& path) {
+  struct stat a {}, b {};
+  return ::fstat(fd, &a) == 0 && ::stat(path.c_str(), &b) == 0 && a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+// One version of a bundle: the files of its directory opened together. A
+// published bundle directory never changes (saves rename a new one into
+// place), and an open file stays readable after it is renamed away or
+// unlinked, so what is read is one complete version even while a save
+// replaces the bundle. Opening is retried when a save removed the directory
+// or its files in the middle of it.
+class OpenedBundle {
+ public:
+  explicit OpenedBundle(const std::string& bundle_dir) {
+    constexpr int kAttempts = 5;
+    for (int attempt = 1;; ++attempt) {
+      dir_ = fs::path(LocateBundle(bundle_dir));
+      if (TryOpen() || attempt == kAttempts) return;
+      CloseAll();
+    }
+  }
+  ~OpenedBundle() { CloseAll(); }
+  OpenedBundle(const OpenedBundle&) = delete;
+  OpenedBundle& operator=(const OpenedBundle&) = delete;
+
+  const fs::path& dir() const { return dir_; }
+  // The open file; IoError "cannot open <dir>/<name>: <reason>" if it could
+  // not be opened (reported when it is read, in the order of the checks).
+  int fd(const std::string& name) const {
+    const size_t i = Index(name);
+    if (fds_[i] < 0) throw IoError(ErrnoMessage("cannot open " + (dir_ / name).string(), errors_[i]));
+    return fds_[i];
+  }
+
+ private:
+  static constexpr const char* kNames[4] = {kManifestName, kMapFileName, kNodesFileName, kGraphFileName};
+
+  static size_t Index(const std::string& name) {
+    for (size_t i = 0; i < 4; ++i) {
+      if (name == kNames[i]) return i;
+    }
+    throw UsageError("not a file of a map bundle: " + name);
+  }
+
+  // False if a save replaced the directory while it was being opened.
+  bool TryOpen() {
+    const int dir_fd = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir_fd < 0) {
+      if (errno == ENOENT) return false;
+      errors_.fill(errno);
+      return true;
+    }
+    bool missing = false;
+    for (size_t i = 0; i < 4; ++i) {
+      fds_[i] = ::openat(dir_fd, kNames[i], O_RDONLY | O_CLOEXEC);
+      errors_[i] = fds_[i] < 0 ? errno : 0;
+      missing = missing || errors_[i] == ENOENT;
+    }
+    const bool replaced = missing && !SameInode(dir_fd, dir_);
+    ::close(dir_fd);
+    return !replaced;
+  }
+
+  void CloseAll() {
+    for (int& fd : fds_) {
+      if (fd >= 0) ::close(fd);
+      fd = -1;
+    }
+  }
+
+  fs::path dir_;
+  std::array<int, 4> fds_ = {-1, -1, -1, -1};
+  std::array<int, 4> errors_ = {ENOENT, ENOENT, ENOENT, ENOENT};
+};
+
 // Reads one listed file fully and checks its size against the manifest.
-std::vector<uint8_t> ReadSized(const fs::path& dir, const BundleManifest& manifest, const std::string& name) {
+std::vector<uint8_t> ReadSized(const OpenedBundle& bundle, const BundleManifest& manifest, const std::string& name) {
+  const fs::path& dir = bundle.dir();
   const BundleFileInfo& info = Listed(manifest, name);
   const std::string path = (dir / name).string();
-  // ReadFileBytes throws IoError if missing, DataError if larger than listed.
-  std::vector<uint8_t> bytes = ReadFileBytes(path, info.size);
+  // IoError if missing, DataError if larger than listed.
+  std::vector<uint8_t> bytes = ReadOpenFile(bundle.fd(name), path, info.size);
   if (bytes.size() != info.size) {
     throw DataError(path + ": truncated: " + std::to_string(bytes.size()) + " bytes, " +
                     (dir / kManifestName).string() + " lists " + std::to_string(info.size));
@@ -127,15 +243,16 @@ void CheckSha(const fs::path& dir, const BundleManifest& manifest, const std::st
   }
 }
 
-std::vector<uint8_t> ReadVerified(const fs::path& dir, const BundleManifest& manifest, const std::string& name) {
-  std::vector<uint8_t> bytes = ReadSized(dir, manifest, name);
-  CheckSha(dir, manifest, name, Sha256Hex(bytes));
+std::vector<uint8_t> ReadVerified(const OpenedBundle& bundle, const BundleManifest& manifest,
+                                  const std::string& name) {
+  std::vector<uint8_t> bytes = ReadSized(bundle, manifest, name);
+  CheckSha(bundle.dir(), manifest, name, Sha256Hex(bytes));
   return bytes;
 }
 
-BundleManifest ReadManifestIn(const fs::path& dir) {
-  const std::string path = (dir / kManifestName).string();
-  const std::vector<uint8_t> bytes = ReadFileBytes(path, internal::kMaxManifestBytes);
+BundleManifest ReadManifestIn(const OpenedBundle& bundle) {
+  const std::string path = (bundle.dir() / kManifestName).string();
+  const std::vector<uint8_t> bytes = ReadOpenFile(bundle.fd(kManifestName), path, internal::kMaxManifestBytes);
   return internal::ParseManifest(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
                                  path);
 }
@@ -157,7 +274,60 @@ void CheckCount(const std::string& what, uint64_t manifest_value, uint64_t actua
 
 }  // namespace
 
-void SetSaveBundleKillStepForTesting(int step) { g_kill_step.store(step); }
+void SetSaveBundleKillStepForTesting(int step) { SetSaveBundleSignalStepForTesting(step, SIGKILL); }
+
+void SetSaveBundleSignalStepForTesting(int step, int signo) {
+  g_kill_signal.store(signo);
+  g_kill_step.store(step);
+}
+
+bool IsBundleDirectory(const std::string& dir) {
+  std::error_code ec;
+  const fs::path manifest = fs::path(dir) / kManifestName;
+  if (!fs::is_directory(dir, ec) || !fs::is_regular_file(manifest, ec)) return false;
+  try {
+    const std::vector<uint8_t> bytes = ReadFileBytes(manifest.string(), internal::kMaxManifestBytes);
+    return internal::IsBundleManifest(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+void CheckBundleReplaceable(const std::string& bundle_dir) {
+  const fs::path bundle = Normalise(bundle_dir);
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(bundle, ec);
+  if (!fs::exists(st)) return;
+  const std::string refusal = "; refusing to replace it";
+  if (fs::is_symlink(st)) throw IoError("cannot save " + bundle.string() + ": it is a symbolic link" + refusal);
+  if (!fs::is_directory(st)) {
+    throw IoError("cannot save " + bundle.string() + ": it exists and is not a directory" + refusal);
+  }
+  if (fs::is_empty(bundle, ec) || IsBundleDirectory(bundle.string())) return;
+  std::vector<std::string> names;
+  for (fs::directory_iterator it(bundle, ec), end; !ec && it != end; it.increment(ec)) {
+    names.push_back(it->path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  std::string list;
+  for (size_t i = 0; i < names.size() && i < 10; ++i) list += (i == 0 ? "" : ", ") + names[i];
+  if (names.size() > 10) list += " and " + std::to_string(names.size() - 10) + " more";
+  const bool has_manifest = std::find(names.begin(), names.end(), kManifestName) != names.end();
+  throw IoError("cannot save " + bundle.string() + ": it is a directory that is not an evermap map bundle (it holds " +
+                list + (has_manifest ? "; its manifest.json is not an evermap manifest" : "") + ")" + refusal);
+}
+
+std::string BundleLockPath(const std::string& bundle_dir) { return Normalise(bundle_dir).string() + ".lock"; }
+
+FileLock LockBundle(const std::string& bundle_dir, const FileLockOptions& options) {
+  const fs::path bundle = Normalise(bundle_dir);
+  const fs::path parent = bundle.parent_path().empty() ? fs::path(".") : bundle.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) {
+    throw IoError("cannot save " + bundle.string() + ": directory " + parent.string() + " does not exist");
+  }
+  return FileLock(BundleLockPath(bundle_dir), bundle.string(), options);
+}
 
 void SaveBundle(const HybridMap& map, const std::string& bundle_dir) {
   SaveBundle(map, bundle_dir, BundleCreationInfo{});
@@ -171,25 +341,27 @@ void SaveBundle(const HybridMap& map, const std::string& bundle_dir, const Bundl
   if (!fs::is_directory(parent, ec)) {
     throw IoError("cannot save " + bundle.string() + ": directory " + parent.string() + " does not exist");
   }
+  // Never replace something that is not a bundle (e.g. `-o $HOME` by mistake).
+  CheckBundleReplaceable(bundle.string());
   const bool replacing = fs::exists(fs::symlink_status(bundle, ec));
-  if (replacing) {
-    // Never replace something that is not a bundle (e.g. `-o $HOME` by mistake).
-    const bool empty_dir = fs::is_directory(bundle, ec) && fs::is_empty(bundle, ec);
-    if (!fs::is_directory(fs::symlink_status(bundle, ec)) ||
-        (!empty_dir && !fs::exists(bundle / kManifestName, ec))) {
-      throw IoError("cannot save " + bundle.string() + ": it exists and is not a map bundle (no " +
-                    std::string(kManifestName) + "); refusing to replace it");
-    }
-  }
 
   const std::string pid = std::to_string(::getpid());
   const fs::path tmp = Sibling(bundle, ".tmp-" + pid);
   const fs::path old = Sibling(bundle, ".old-" + pid);
   fs::remove_all(tmp, ec);  // a leftover of an earlier process with our pid
-  if (!fs::create_directory(tmp, ec)) {
-    throw IoError("cannot create " + tmp.string() + ": " + ec.message());
+  TempPathGuard tmp_guard;  // SIGINT/SIGTERM remove `tmp` (signal_cleanup.h)
+  {
+    const CriticalSection no_exit_here;
+    if (!fs::create_directory(tmp, ec)) {
+      throw IoError("cannot create " + tmp.string() + ": " + ec.message());
+    }
+    tmp_guard = TempPathGuard(tmp.string(), TempPathGuard::Kind::kDirectory);
   }
   bool moved_old_aside = false;
+  bool exchanged = false;  // tmp now holds the old version
+  // A signal during the swap takes effect once the swap (or its undoing) is
+  // complete, so the two renames are never separated by the exit.
+  std::optional<CriticalSection> swapping;
   try {
     Step(1);
     BundleManifest manifest;
@@ -207,30 +379,52 @@ void SaveBundle(const HybridMap& map, const std::string& bundle_dir, const Bundl
     const std::string graph_text = FormatGraphText(map.graph);
     WriteInto(tmp, {kGraphFileName, std::vector<uint8_t>(graph_text.begin(), graph_text.end())}, manifest);
     Step(4);
+    if (replacing) KeepUnknownFiles(bundle, tmp);
     WriteFileAtomically((tmp / kManifestName).string(), internal::FormatManifest(manifest));
     FsyncDirectory(tmp);
     Step(5);
 
-    // The swap. Between the two renames only `old` holds a bundle; LoadBundle
-    // falls back to it (LocateBundle).
+    // The swap. Where the file system can exchange two paths atomically
+    // (renameat2 RENAME_EXCHANGE: ext4, xfs, btrfs, tmpfs) the bundle path
+    // names the old or the new version at every instant and `tmp` is left
+    // with the old one. Elsewhere two renames: between them only `old`
+    // holds a bundle, and LoadBundle falls back to it (LocateBundle).
+    swapping.emplace();
     if (replacing) {
-      fs::remove_all(old, ec);
-      Rename(bundle, old);
-      moved_old_aside = true;
       Step(6);
+      if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, bundle.c_str(), RENAME_EXCHANGE) == 0) {
+        exchanged = true;
+      } else if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP) {
+        throw IoError(ErrnoMessage("cannot exchange " + tmp.string() + " and " + bundle.string(), errno));
+      } else {
+        fs::remove_all(old, ec);
+        Rename(bundle, old);
+        moved_old_aside = true;
+      }
     }
-    Rename(tmp, bundle);
+    if (!exchanged) {
+      Rename(tmp, bundle);
+      tmp_guard.Release();
+    }
     FsyncDirectory(parent);
     Step(7);
   } catch (...) {
     if (moved_old_aside && !fs::exists(bundle, ec)) ::rename(old.c_str(), bundle.c_str());
     fs::remove_all(tmp, ec);
+    tmp_guard.Release();
+    swapping.reset();
     throw;
   }
   if (moved_old_aside) {
     fs::remove_all(old, ec);
     Step(8);
   }
+  if (exchanged) {
+    fs::remove_all(tmp, ec);
+    tmp_guard.Release();
+    Step(8);
+  }
+  swapping.reset();
   // Leftovers of earlier saves that were killed: superseded now.
   for (const auto& [path, other_pid] : Siblings(bundle, ".old-")) fs::remove_all(path, ec);
   for (const auto& [path, other_pid] : Siblings(bundle, ".tmp-")) {
@@ -254,16 +448,17 @@ std::string LocateBundle(const std::string& bundle_dir) {
 }
 
 BundleManifest ReadBundleManifest(const std::string& bundle_dir) {
-  return ReadManifestIn(fs::path(LocateBundle(bundle_dir)));
+  return ReadManifestIn(OpenedBundle(bundle_dir));
 }
 
 HybridMap LoadBundle(const std::string& bundle_dir) {
-  const fs::path dir(LocateBundle(bundle_dir));
-  const BundleManifest manifest = ReadManifestIn(dir);
+  const OpenedBundle opened(bundle_dir);
+  const fs::path& dir = opened.dir();
+  const BundleManifest manifest = ReadManifestIn(opened);
 
   HybridMap map;
   {
-    std::vector<uint8_t> bytes = ReadVerified(dir, manifest, kMapFileName);
+    std::vector<uint8_t> bytes = ReadVerified(opened, manifest, kMapFileName);
     const Container c = Container::Parse(std::move(bytes), (dir / kMapFileName).string(), internal::kMapKind,
                                          internal::kMapVersion);
     internal::DecodeMapInfo(c, map);
@@ -271,13 +466,13 @@ HybridMap LoadBundle(const std::string& bundle_dir) {
   {
     // Decoding the node table (the bulk of the bundle) runs on several
     // threads (node_codec.cpp); the checksum is verified before it starts.
-    std::vector<uint8_t> bytes = ReadVerified(dir, manifest, kNodesFileName);
+    std::vector<uint8_t> bytes = ReadVerified(opened, manifest, kNodesFileName);
     const Container c = Container::Parse(std::move(bytes), (dir / kNodesFileName).string(),
                                          internal::kNodesKind, internal::kNodesVersion);
     internal::DecodeNodes(c, map);
   }
   {
-    const std::vector<uint8_t> bytes = ReadVerified(dir, manifest, kGraphFileName);
+    const std::vector<uint8_t> bytes = ReadVerified(opened, manifest, kGraphFileName);
     const std::string path = (dir / kGraphFileName).string();
     const PoseGraph graph = ParseGraphText(std::string(bytes.begin(), bytes.end()), path);
     // The .graph copy is informative but must describe the same graph.

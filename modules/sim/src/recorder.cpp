@@ -25,7 +25,9 @@ RecordSummary Record(const World& world, const RigOptions& rig, const RecordOpti
                      const RecordRequest& request, ObservationSink& sink,
                      const std::function<void(double)>& progress) {
   config::ThrowIfInvalid(options, "record options");
-  if (request.days < 1) throw UsageError("--days must be at least 1 (got " + std::to_string(request.days) + ")");
+  if (request.days < 1 || request.days > kMaxRecordDays) {
+    throw UsageError("--days " + std::to_string(request.days) + ": expected 1.." + std::to_string(kMaxRecordDays));
+  }
   if (request.scenario == Scenario::kTeach && request.days != 1) {
     throw UsageError("the teach scenario records one run; --days applies to route and patrol");
   }

@@ -79,7 +79,7 @@ void ReadRgbdCamera(const config::IniSection& s, RgbdOptions& o) {
   const int height = static_cast<int>(s.GetInt("height", o.camera.height, kRgbdPixels));
   const double hfov = s.Has("hfov_deg") ? s.GetAngleDeg("hfov_deg", Range::Open(1, 170))
                                         : kDefaultRgbdHfovRad;
-  o.camera = PinholeFromHfov(width, height, hfov);
+  o.camera = PinholeCamera::FromHfov(width, height, hfov);
 }
 
 void CheckRgbdCamera(const RgbdOptions& o, config::Validator& v) {
@@ -166,16 +166,6 @@ std::optional<std::string> PanoramaOptions::Validate() const {
   v.Check(elevation_min_rad < elevation_max_rad, "elevation_min_rad", elevation_min_rad,
           "must be < elevation_max_rad");
   return CheckLabel(v, label).Error();
-}
-
-PinholeCamera PinholeFromHfov(int width, int height, double hfov_rad) {
-  PinholeCamera c;
-  c.width = width;
-  c.height = height;
-  c.fx = c.fy = 0.5 * width / std::tan(0.5 * hfov_rad);
-  c.cx = 0.5 * (width - 1);
-  c.cy = 0.5 * (height - 1);
-  return c;
 }
 
 RgbdOptions RgbdOptions::FromConfig(const config::IniSection& s) {

@@ -16,6 +16,7 @@ namespace {
 constexpr FourCC kKind("EVPL");
 constexpr FourCC kOptsTag("OPTS");
 constexpr FourCC kPlaceTag("PLAC");
+constexpr FourCC kImageTag("IMAG");
 constexpr uint64_t kMaxDescriptorBytes = 256;
 
 void WriteOptions(ByteWriter& w, const FeaturePlaceOptions& o) {
@@ -184,7 +185,9 @@ struct FeaturePlaceMapCodec {
   static void Add(FeaturePlaceMap& m, FeaturePlace p) { m.places_.push_back(std::move(p)); }
 };
 
-std::vector<uint8_t> SerializeFeaturePlaceMap(const FeaturePlaceMap& map) {
+namespace {
+
+ContainerWriter MapWriter(const FeaturePlaceMap& map) {
   ContainerWriter out(kKind, kFeaturePlaceFileVersion);
   ByteWriter w;
   WriteOptions(w, map.config().model);
@@ -197,15 +200,47 @@ std::vector<uint8_t> SerializeFeaturePlaceMap(const FeaturePlaceMap& map) {
     FeaturePlaceCodec::Write(pw, p);
     out.Add(kPlaceTag, std::move(pw));
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<uint8_t> SerializeFeaturePlaceMap(const FeaturePlaceMap& map) { return MapWriter(map).Serialize(); }
+
+std::vector<uint8_t> SerializeFeaturePlaceFile(const FeaturePlaceMap& map, const std::vector<PlaceImage>& images) {
+  ContainerWriter out = MapWriter(map);
+  std::vector<uint8_t> has_image(map.size(), 0);
+  for (const PlaceImage& image : images) {
+    const int place = map.IndexOf(image.place);
+    if (place < 0) throw UsageError("image of \"" + image.place + "\": no such place in the map");
+    if (has_image[static_cast<size_t>(place)]++) throw UsageError("second image of place \"" + image.place + "\"");
+    if (auto e = image.Check()) throw UsageError(*e);
+    ByteWriter w;
+    WritePlaceImage(w, image);
+    out.Add(kImageTag, std::move(w));
+  }
   return out.Serialize();
+}
+
+void SaveFeaturePlaceFile(const FeaturePlaceMap& map, const std::vector<PlaceImage>& images,
+                          const std::string& path) {
+  WriteFileAtomically(path, SerializeFeaturePlaceFile(map, images));
+}
+
+const PlaceImage* FeaturePlaceFile::ImageOf(const std::string& name) const {
+  for (const PlaceImage& image : images) {
+    if (image.place == name) return &image;
+  }
+  return nullptr;
 }
 
 void SaveFeaturePlaceMap(const FeaturePlaceMap& map, const std::string& path) {
   WriteFileAtomically(path, SerializeFeaturePlaceMap(map));
 }
 
-FeaturePlaceMap ParseFeaturePlaceMap(std::vector<uint8_t> bytes, const std::string& source) {
-  const Container c = Container::Parse(std::move(bytes), source, kKind, kFeaturePlaceFileVersion);
+namespace {
+
+FeaturePlaceMap ReadMap(const Container& c) {
   ByteReader opts = c.Reader(kOptsTag);
   const FeaturePlaceOptions o = ReadModelOptions(opts);
   FeaturePlaceMap map = FeaturePlaceMapCodec::Make(o);
@@ -217,6 +252,31 @@ FeaturePlaceMap ParseFeaturePlaceMap(std::vector<uint8_t> bytes, const std::stri
     FeaturePlaceMapCodec::Add(map, std::move(p));
   }
   return map;
+}
+
+}  // namespace
+
+FeaturePlaceMap ParseFeaturePlaceMap(std::vector<uint8_t> bytes, const std::string& source) {
+  const Container c = Container::Parse(std::move(bytes), source, kKind, kFeaturePlaceFileVersion);
+  return ReadMap(c);
+}
+
+FeaturePlaceFile ParseFeaturePlaceFile(std::vector<uint8_t> bytes, const std::string& source) {
+  const Container c = Container::Parse(std::move(bytes), source, kKind, kFeaturePlaceFileVersion);
+  FeaturePlaceFile file{ReadMap(c), {}};
+  for (const ContainerChunk& chunk : c.Chunks(kImageTag)) {
+    ByteReader r = c.Reader(chunk);
+    PlaceImage image = ReadPlaceImage(r);
+    r.ExpectEnd();
+    if (file.map.IndexOf(image.place) < 0) r.Fail("image of \"" + image.place + "\": no such place in the file");
+    if (file.ImageOf(image.place) != nullptr) r.Fail("second image of place \"" + image.place + "\"");
+    file.images.push_back(std::move(image));
+  }
+  return file;
+}
+
+FeaturePlaceFile LoadFeaturePlaceFile(const std::string& path) {
+  return ParseFeaturePlaceFile(ReadFileBytes(path, Container::kDefaultMaxFileBytes), path);
 }
 
 FeaturePlaceMap LoadFeaturePlaceMap(const std::string& path) {

@@ -7,10 +7,7 @@ namespace {
 
 bool SameCamera(const vision::EquirectCamera& a, const vision::EquirectCamera& b) { return a == b; }
 
-bool SameCamera(const PinholeCamera& a, const PinholeCamera& b) {
-  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy && a.cx == b.cx &&
-         a.cy == b.cy;
-}
+bool SameCamera(const PinholeCamera& a, const PinholeCamera& b) { return a == b; }
 
 BearingTable Allocate(int width, int height) {
   BearingTable t;
@@ -66,8 +63,7 @@ BearingTable MakePinholeBearings(const PinholeCamera& camera) {
   BearingTable t = Allocate(camera.width, camera.height);
   for (int v = 0; v < t.height; ++v) {
     for (int u = 0; u < t.width; ++u) {
-      const Eigen::Vector3d d(1.0, -(u - camera.cx) / camera.fx, -(v - camera.cy) / camera.fy);
-      Set(t, u, v, d.normalized());
+      Set(t, u, v, camera.PixelToBearing({static_cast<double>(u), static_cast<double>(v)}));
     }
   }
   return t;

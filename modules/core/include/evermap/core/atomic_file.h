@@ -10,6 +10,18 @@
 // The new file gets the permission bits of the file it replaces, or
 // 0666 & ~umask (normally 0644) if there was none, like a file created by
 // open(2). Renaming replaces a symlink at <path> itself, not its target.
+//
+// Outputs that are not regular files (output_policy.h): when <path> exists
+// and is (or links to) a character or block device, a FIFO or a socket, it
+// is written in place - opened O_WRONLY, never created, truncated, renamed
+// over or removed - so `-o /dev/null` or `-o fifo` behave as in any Unix
+// tool; write errors (e.g. ENOSPC from /dev/full) are IoErrors as usual.
+// `-o /dev/stdout` (/dev/stderr, /dev/fd/N) is written in place too, also
+// when it names a regular file (truncated first, like a shell's `>`). A
+// directory at <path> is never replaced (Commit's rename fails: IoError).
+//
+// While the temporary file exists it is registered with signal_cleanup.h, so
+// SIGINT/SIGTERM remove it when the process ends through those handlers.
 #pragma once
 
 #include <cstdint>
@@ -18,12 +30,15 @@
 #include <string_view>
 #include <vector>
 
+#include "evermap/core/signal_cleanup.h"
+
 namespace evermap {
 
 class AtomicFileWriter {
  public:
-  // Creates the temporary file; IoError (naming `path` and the OS reason) if
-  // the directory does not exist or is not writable.
+  // Creates the temporary file (or opens an existing device/FIFO/socket in
+  // place); IoError (naming `path` and the OS reason) if the directory does
+  // not exist or is not writable.
   explicit AtomicFileWriter(std::string path);
   // Removes the temporary file unless Commit() succeeded. Never throws.
   ~AtomicFileWriter();
@@ -47,7 +62,10 @@ class AtomicFileWriter {
   void Commit();
 
   const std::string& path() const { return path_; }
+  // Empty when writing in place.
   const std::string& temp_path() const { return temp_path_; }
+  // True when `path` is an existing device, FIFO or socket written in place.
+  bool in_place() const { return in_place_; }
   uint64_t bytes_written() const { return bytes_written_; }
   bool committed() const { return committed_; }
 
@@ -61,7 +79,9 @@ class AtomicFileWriter {
   int fd_ = -1;
   bool committed_ = false;
   bool failed_ = false;
+  bool in_place_ = false;
   uint64_t bytes_written_ = 0;
+  TempPathGuard temp_guard_;
   std::vector<uint8_t> buffer_;
 };
 
@@ -74,5 +94,9 @@ void WriteFileAtomically(const std::string& path, std::string_view bytes);
 // limit is enforced while reading, so a huge or growing file or a pipe is
 // never read beyond it).
 std::vector<uint8_t> ReadFileBytes(const std::string& path, uint64_t max_bytes);
+// The same for a file already open for reading (`fd`, not closed here;
+// `path` names it in messages): several files opened together are read from
+// one version even if their directory is replaced meanwhile.
+std::vector<uint8_t> ReadOpenFile(int fd, const std::string& path, uint64_t max_bytes);
 
 }  // namespace evermap

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,6 +20,10 @@
 
 namespace evermap::io {
 class ObservationSource;
+}
+
+namespace mrpt::obs {
+class CObservation;
 }
 
 namespace evermap::eval {
@@ -52,6 +57,28 @@ struct TemporalLocalisationRequest {
   temporal::RangeFrameOptions frames;  // how observations become range frames
 };
 
+using TrialVisitor = std::function<void(const LocalisationTrial&)>;
+
+// The per-observation step of EvaluateTemporalLocalisation, for callers that
+// stream one source into several evaluations (the Table I experiment).
+class TemporalTrialScorer {
+ public:
+  // `map` and `localiser` must outlive the scorer.
+  TemporalTrialScorer(const temporal::TemporalMap& map, const temporal::Localiser& localiser,
+                      TemporalLocalisationRequest request);
+  // Scores `observation` with every order if it is a non-empty range frame
+  // of the selected sensor (`truth`: the label in force, "" for none).
+  void Score(const mrpt::obs::CObservation& observation, const std::optional<Pose2D>& odometry,
+             const std::string& truth, const TrialVisitor& on_trial = {});
+  const TemporalLocalisationReport& report() const { return report_; }
+
+ private:
+  const temporal::TemporalMap& map_;
+  const temporal::Localiser& localiser_;
+  TemporalLocalisationRequest request_;
+  TemporalLocalisationReport report_;
+};
+
 // Runs the source once. `on_trial` (may be empty) sees every trial in order.
 TemporalLocalisationReport EvaluateTemporalLocalisation(
     io::ObservationSource& source, const temporal::TemporalMap& map, const temporal::Localiser& localiser,
@@ -61,6 +88,8 @@ TemporalLocalisationReport EvaluateTemporalLocalisation(
 // stamp,order,truth,chosen,correct,d_<place>... (stamp ISO UTC, correct 1/0,
 // empty without a label; distances with 4 decimals).
 std::string LocalisationCsvHeader(const temporal::TemporalMap& map);
+// The same header for any modality's places (feature_localisation.h).
+std::string LocalisationCsvHeader(std::span<const std::string> place_names);
 std::string LocalisationCsvRow(const LocalisationTrial& trial);
 
 }  // namespace evermap::eval

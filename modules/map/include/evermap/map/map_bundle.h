@@ -21,12 +21,26 @@
 // LoadBundle). Loading reads every file fully, checks sizes and SHA-256
 // against the manifest, decodes into a temporary map, runs
 // HybridMap::Validate() and only then returns.
+//
+// What a save replaces (output_policy.h, rule 5): only nothing, an empty
+// directory or an evermap bundle (its manifest.json says "format": "evermap
+// map bundle"); anything else is an IoError naming what is in it. Files and
+// folders in a bundle that are not part of the format (a user's NOTES.txt)
+// are kept: they are hard-linked (or, where links are impossible, copied)
+// into the new version before the swap, so no save ever deletes them.
+//
+// Writers and readers: a command that updates a bundle holds LockBundle() for
+// the whole load-modify-save, so a second writer fails (or waits with
+// --wait) instead of silently overwriting the first one's update. Readers
+// take no lock; SaveBundle never changes a published directory's files, it
+// renames a complete new directory into place.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "evermap/core/file_lock.h"
 #include "evermap/map/hybrid_map.h"
 
 namespace evermap::map {
@@ -48,6 +62,28 @@ struct BundleCreationInfo {
 void SaveBundle(const HybridMap& map, const std::string& bundle_dir);
 void SaveBundle(const HybridMap& map, const std::string& bundle_dir,
                 const BundleCreationInfo& info);
+
+// True if `dir` is a directory holding a manifest.json whose "format" is
+// that of an evermap map bundle (the rest of the bundle is not checked).
+bool IsBundleDirectory(const std::string& dir);
+
+// IoError unless SaveBundle may write `bundle_dir`: nothing there, an empty
+// directory or an evermap bundle. The message lists (up to ten of) the
+// entries of a directory that is not a bundle, e.g.
+//   "cannot save web: it is a directory that is not an evermap map bundle
+//    (it holds index.html, manifest.json; its manifest.json is not an evermap
+//    manifest); refusing to replace it"
+// SaveBundle checks this itself; `map build` also calls it before teaching.
+void CheckBundleReplaceable(const std::string& bundle_dir);
+
+// The lock file of a bundle, "<bundle>.lock" beside it (not inside: the
+// bundle directory is replaced by every save).
+std::string BundleLockPath(const std::string& bundle_dir);
+
+// Locks a bundle for an update (core/file_lock.h). LockedError
+// "<bundle> is locked by PID N since T ..." when another writer holds it
+// and !options.wait.
+FileLock LockBundle(const std::string& bundle_dir, const FileLockOptions& options = {});
 
 // Reads and fully verifies a bundle. IoError naming the file if a file is
 // missing or unreadable; DataError naming the file (and the entry or byte
@@ -96,5 +132,9 @@ BundleManifest ReadBundleManifest(const std::string& bundle_dir);
 //   8 old bundle removed.
 // Used by the kill-mid-save tests in a forked child; 0 (default) disables it.
 void SetSaveBundleKillStepForTesting(int step);
+// The same with another signal (e.g. SIGTERM, for the cleanup of
+// core/signal_cleanup.h: during steps 6-8 the signal is deferred until the
+// swap is complete).
+void SetSaveBundleSignalStepForTesting(int step, int signo);
 
 }  // namespace evermap::map

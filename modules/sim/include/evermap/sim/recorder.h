@@ -57,10 +57,14 @@ enum class Scenario { kTeach, kRoute, kPatrol };
 // "teach" | "route" | "patrol"; nullopt otherwise.
 std::optional<Scenario> ParseScenario(const std::string& name);
 
+// The longest recording one request may ask for: a year and a month (a
+// patrol of 400 days is ~57,600 visits; longer studies chain requests).
+inline constexpr int kMaxRecordDays = 400;
+
 struct RecordRequest {
   Scenario scenario = Scenario::kTeach;
   Ticks start = 0;
-  int days = 1;  // teach: must be 1
+  int days = 1;  // 1..kMaxRecordDays; teach: must be 1
 };
 
 struct RecordSummary {

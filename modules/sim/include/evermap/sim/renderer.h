@@ -15,20 +15,14 @@
 
 #include "evermap/sim/scene.h"
 #include "evermap/vision/equirect_camera.h"
+#include "evermap/vision/pinhole_camera.h"
 
 namespace evermap::sim {
 
 // A perspective camera looking along the +x axis of its body frame
-// (MRPT/ROS body convention: x forward, y left, z up). Pixel (u, v) with
-// integer centres looks along (1, -(u - cx) / fx, -(v - cy) / fy).
-struct PinholeCamera {
-  int width = 320;
-  int height = 240;
-  double fx = 285.0;
-  double fy = 285.0;
-  double cx = 159.5;
-  double cy = 119.5;
-};
+// (MRPT/ROS body convention: x forward, y left, z up): the one pinhole model
+// of vision/pinhole_camera.h, which the RGB image's features use too.
+using PinholeCamera = vision::PinholeIntrinsics;
 
 struct RgbdFrame {
   cv::Mat colour;  // CV_8UC3, BGR

@@ -54,16 +54,12 @@ struct PanoramaOptions {
   std::optional<std::string> Validate() const;
 };
 
-// A pinhole camera with square pixels, the principal point at the image
-// centre and the given horizontal field of view.
-PinholeCamera PinholeFromHfov(int width, int height, double hfov_rad);
-
 // The RGB-D camera's horizontal field of view unless hfov_deg says otherwise.
 inline constexpr double kDefaultRgbdHfovRad = 1.0122909661567112;  // 58 deg
 
 struct RgbdOptions {
   // Keys width, height (pixels) and hfov_deg; the pinhole model follows.
-  PinholeCamera camera = PinholeFromHfov(320, 240, kDefaultRgbdHfovRad);
+  PinholeCamera camera = PinholeCamera::FromHfov(320, 240, kDefaultRgbdHfovRad);
   double mount_x_m = 0.12;
   double mount_height_m = 1.0;
   double max_range_m = 5.0;

@@ -25,6 +25,10 @@
 //       Bool fitted; if fitted: (max_order + 1) × spectral::SpectralArray,
 //         order k first, each with N states, t0 = the first observation,
 //         the OPTS candidates and at most k components per state.
+//   chunk "IMAG" (optional, at most one per place, after the places): the
+//       place's last image (place_image.h), for drawing predictions on it.
+//       Readers that do not need images skip these chunks, and files
+//       without them load with no images, so adding them kept version 1.
 // Loading validates every field into a temporary map before returning it;
 // corruption of any kind (truncation, a flipped byte, wrong magic, kind or
 // version, inconsistent counts) is a DataError naming the file. Saving is
@@ -36,6 +40,7 @@
 #include <vector>
 
 #include "evermap/temporal/feature_place_map.h"
+#include "evermap/temporal/place_image.h"
 
 namespace evermap::temporal {
 
@@ -50,5 +55,23 @@ FeaturePlaceMap LoadFeaturePlaceMap(const std::string& path);
 // The same from bytes (`source` names them in messages).
 FeaturePlaceMap ParseFeaturePlaceMap(std::vector<uint8_t> bytes, const std::string& source);
 std::vector<uint8_t> SerializeFeaturePlaceMap(const FeaturePlaceMap& map);
+
+// A map with the last image of (some of) its places.
+struct FeaturePlaceFile {
+  FeaturePlaceMap map;
+  std::vector<PlaceImage> images;  // each of a place of `map`, at most one per place
+  // The image of place `name`, or nullptr.
+  const PlaceImage* ImageOf(const std::string& name) const;
+};
+
+// As above, with the images as "IMAG" chunks. UsageError for an image of
+// no place of the map, a second image of a place, or one failing Check().
+std::vector<uint8_t> SerializeFeaturePlaceFile(const FeaturePlaceMap& map, const std::vector<PlaceImage>& images);
+void SaveFeaturePlaceFile(const FeaturePlaceMap& map, const std::vector<PlaceImage>& images,
+                          const std::string& path);
+// The map and its images, every chunk validated (an image of an unknown
+// place or a second image of a place is a DataError naming the file).
+FeaturePlaceFile LoadFeaturePlaceFile(const std::string& path);
+FeaturePlaceFile ParseFeaturePlaceFile(std::vector<uint8_t> bytes, const std::string& source);
 
 }  // namespace evermap::temporal
