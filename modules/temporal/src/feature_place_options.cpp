@@ -3,18 +3,14 @@
 #include "evermap/core/ini.h"
 #include "evermap/core/option_table.h"
 #include "evermap/core/options.h"
+#include "evermap/temporal/temporal_options.h"
 
 namespace evermap::temporal {
 
 using config::Range;
 
 spectral::NonUniformOptions FeaturePlaceOptions::Spectral() const {
-  spectral::NonUniformOptions o;
-  o.base_period_s = base_period_s;
-  o.harmonics = harmonics;
-  o.order = max_order;
-  o.min_span_periods = min_span_periods;
-  return o;
+  return SpectralModelOptions(base_period_s, harmonics, max_order, min_span_periods);
 }
 
 namespace {

@@ -21,6 +21,7 @@ TemporalMapBuilder::TemporalMapBuilder(std::vector<PlaceDef> places, OctreeOptio
   config::ThrowIfInvalid(octree_, "temporal octree options");
   config::ThrowIfInvalid(registration_, "temporal registration options");
   if (places.empty()) throw ConfigError("temporal map: no places");
+  defs_ = places;
   for (PlaceDef& p : places) builders_.emplace_back(std::move(p), octree_);
   references_.resize(builders_.size());
 }
@@ -28,17 +29,7 @@ TemporalMapBuilder::TemporalMapBuilder(std::vector<PlaceDef> places, OctreeOptio
 TemporalMapBuilder::~TemporalMapBuilder() = default;
 
 int TemporalMapBuilder::AssignPlace(const Pose2D& odo) const {
-  int best = -1;
-  double best_d = registration_.place_radius_m;
-  for (size_t i = 0; i < builders_.size(); ++i) {
-    const Pose2D& p = builders_[i].def().pose;
-    const double d = std::hypot(odo.x - p.x, odo.y - p.y);
-    if (d <= best_d) {
-      best_d = d;
-      best = static_cast<int>(i);
-    }
-  }
-  return best;
+  return NearestPlaceWithin(defs_, odo, registration_.place_radius_m);
 }
 
 FrameOutcome TemporalMapBuilder::Add(const RangeFrame& frame) {

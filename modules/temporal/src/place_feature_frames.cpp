@@ -108,19 +108,6 @@ uint64_t ReadImageFrames(io::ObservationSource& source, const ImageFrameOptions&
   return frames;
 }
 
-int NearestPlaceWithin(std::span<const PlaceDef> places, const Pose2D& odometry, double radius_m) {
-  int best = -1;
-  double best_d = radius_m;
-  for (size_t i = 0; i < places.size(); ++i) {
-    const double d = std::hypot(odometry.x - places[i].pose.x, odometry.y - places[i].pose.y);
-    if (d <= best_d) {
-      best_d = d;
-      best = static_cast<int>(i);
-    }
-  }
-  return best;
-}
-
 FrameFeatures::FrameFeatures(vision::PinholeFeatureOptions options) : options_(std::move(options)) {
   config::ThrowIfInvalid(options_, "places_image_features");
 }

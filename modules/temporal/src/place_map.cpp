@@ -1,5 +1,7 @@
 #include "evermap/temporal/place_map.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <numeric>
 
@@ -7,6 +9,20 @@
 #include "evermap/temporal/spectral_octree.h"
 
 namespace evermap::temporal {
+
+int NearestPlaceWithin(std::span<const PlaceDef> places, const Pose2D& odometry, double radius_m) {
+  int best = -1;
+  double best_d = radius_m;
+  for (size_t i = 0; i < places.size(); ++i) {
+    const double d = std::hypot(odometry.x - places[i].pose.x, odometry.y - places[i].pose.y);
+    if (d <= best_d) {
+      best_d = d;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
 
 PlaceMap::PlaceMap(PlaceDef def, double resolution_m)
     : def_(std::move(def)), tree_(std::make_unique<SpectralOcTree>(resolution_m)) {}

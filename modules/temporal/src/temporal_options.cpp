@@ -8,13 +8,18 @@ namespace evermap::temporal {
 
 using config::Range;
 
-spectral::NonUniformOptions OctreeOptions::Spectral() const {
+spectral::NonUniformOptions SpectralModelOptions(double base_period_s, int harmonics, int order,
+                                                 double min_span_periods) {
   spectral::NonUniformOptions o;
   o.base_period_s = base_period_s;
   o.harmonics = harmonics;
-  o.order = max_order;
+  o.order = order;
   o.min_span_periods = min_span_periods;
   return o;
+}
+
+spectral::NonUniformOptions OctreeOptions::Spectral() const {
+  return SpectralModelOptions(base_period_s, harmonics, max_order, min_span_periods);
 }
 
 namespace {

@@ -50,6 +50,7 @@ class TemporalMapBuilder {
  private:
   OctreeOptions octree_;
   RegistrationOptions registration_;
+  std::vector<PlaceDef> defs_;  // the places, as given
   std::vector<PlaceMapBuilder> builders_;
   std::vector<std::unique_ptr<PointIndex>> references_;
 };

@@ -89,9 +89,6 @@ std::optional<ImageFrame> ImageFrameOf(const mrpt::obs::CObservation& observatio
 uint64_t ReadImageFrames(io::ObservationSource& source, const ImageFrameOptions& options,
                          const std::function<void(const ImageFrame&)>& on_frame);
 
-// Index of the nearest place within radius_m of `odometry`, or -1 (ties:
-// the later place, as TemporalMapBuilder::AssignPlace).
-int NearestPlaceWithin(std::span<const PlaceDef> places, const Pose2D& odometry, double radius_m);
 
 // Feature extraction for frames of any intrinsics: one extractor per
 // distinct camera, created on first use. Not thread-safe.

@@ -40,6 +40,11 @@ struct PlaceDef {
   Pose2D pose;  // the place frame in the odometry/world frame
 };
 
+// Index of the place nearest to `odometry` within radius_m (floor
+// distance), or -1; on a tie the later place. Both modalities assign frames
+// to places with it.
+int NearestPlaceWithin(std::span<const PlaceDef> places, const Pose2D& odometry, double radius_m);
+
 // An OctoMap key of a full-depth cell: 16 bits per axis (spectral_octree.h).
 struct CellKey {
   uint16_t x = 0, y = 0, z = 0;

@@ -16,6 +16,12 @@ class IniSection;
 
 namespace evermap::temporal {
 
+// The non-uniform FreMEn options of a temporal model (cells, feature
+// visibilities): candidate periods base_period_s / 1..harmonics, `order`
+// components, periods used once the data spans min_span_periods of them.
+spectral::NonUniformOptions SpectralModelOptions(double base_period_s, int harmonics, int order,
+                                                 double min_span_periods);
+
 struct OctreeOptions {
   double resolution_m = 1.0;      // cell edge (paper: 1 m; 0.05 m works)
   double max_range_m = 5.0;       // longer returns mark free space up to here only
