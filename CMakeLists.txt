@@ -81,6 +81,8 @@ endif()
 if(EVERMAP_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-if(EVERMAP_FUZZERS)
+# Fuzz targets: seeded-mutation ctests (label "fuzz") with the tests, the
+# libFuzzer executables with EVERMAP_FUZZERS (fuzz/CMakeLists.txt).
+if(EVERMAP_TESTS OR EVERMAP_FUZZERS)
   add_subdirectory(fuzz)
 endif()

@@ -3,6 +3,7 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     app_context.cpp
     experiment_command.cpp
     experiment_table1_command.cpp
+    live_command.cpp
     localisation_output.cpp
     localise_command.cpp
     main.cpp

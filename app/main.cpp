@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "app_context.h"
+#include "live_command.h"
 #include "places_command.h"
 #include "evermap/core/error.h"
 #include "evermap/core/signal_cleanup.h"
@@ -68,6 +69,7 @@ int RunEvermap(int argc, char** argv) {
   evermap::app::AddSimCommands(root, ctx);
   evermap::app::AddMapCommands(root, ctx);
   evermap::app::AddLocaliseCommands(root, ctx);
+  evermap::app::AddLiveCommands(root, ctx);
   evermap::app::AddTemporalCommands(root, ctx);
   evermap::app::AddPlacesCommands(root, ctx);
   evermap::app::AddNavigationCommands(root, ctx);

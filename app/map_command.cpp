@@ -56,7 +56,7 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
   const map::KeyframeRead read =
       ReadKeyframes(source, a.label, config.camera, config.features, true, ctx);
   if (read.keyframes.empty()) {
-    throw DataError(a.rawlog.path + ": no panoramas labelled \"" + a.label + "\" with odometry (" +
+    throw DataError(a.rawlog.path + ": no panoramas labelled \"" + ShownText(a.label) + "\" with odometry (" +
                     std::to_string(read.panoramas) + " panoramas, " +
                     std::to_string(read.observations) + " observations)");
   }

@@ -2,6 +2,7 @@
 // `evermap map export --map M.evmap --format json|graph|3dscene|png -o FILE`.
 #include "map_inspect_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -64,6 +65,16 @@ void RunInfo(const InfoArgs& a, AppContext& ctx) {
     auto date = [](int64_t day) { return FormatIsoUtc(day * 86400 * kTicksPerSecond).substr(0, 10); };
     out << " (days " << m.applied_days.front() << " .. " << m.applied_days.back() << ": "
         << date(m.applied_days.front()) << " .. " << date(m.applied_days.back()) << ")";
+  }
+  size_t kept = 0;
+  uint64_t folded = 0;
+  for (const auto& [id, node] : m.nodes) {
+    kept = std::max(kept, node.days.size());
+    folded = std::max(folded, node.folded.days);
+  }
+  if (folded > 0) {
+    // [map_update] history_days: older day records are kept only as totals.
+    out << "\n  history       last " << kept << " days per node, up to " << folded << " earlier days folded";
   }
   out << "\n  files        ";
   for (const auto& f : manifest.files) out << " " << f.name << " " << HumanBytes(f.size) << ",";

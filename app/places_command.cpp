@@ -111,7 +111,7 @@ void RunPredict(const PredictArgs& a) {
   if (!a.ini.empty()) file.map.SetRuntimeOptions(LoadPlacesConfig(a.ini).places);
   const FeaturePlace* place = file.map.Find(a.place);
   if (place == nullptr) {
-    throw UsageError("--place \"" + a.place + "\": not in " + a.map + " (places: " + PlaceList(file.map) + ")");
+    throw UsageError("--place \"" + ShownText(a.place) + "\": not in " + a.map + " (places: " + PlaceList(file.map) + ")");
   }
   const int max_order = file.map.config().model.max_order;
   const int order = a.order < 0 ? max_order : a.order;

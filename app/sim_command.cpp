@@ -7,6 +7,7 @@
 
 #include "app_context.h"
 #include "evermap/core/error.h"
+#include "evermap/core/text.h"
 #include "evermap/export/image_file.h"
 #include "evermap/export/world_export.h"
 #include "evermap/sim/environment.h"
@@ -39,6 +40,8 @@ void RunRender(const RenderArgs& a) {
   const Ticks t = ParseIsoUtc(a.at);
   const sim::Renderer renderer(world.SceneAt(t));
   const auto& pano = config.rig.panorama;
+  // A pose far outside the world is refused naming the option (exit 1).
+  renderer.CheckPose(sim::MountPose(pose, 0.0, pano.mount_height_m), "--pose " + ShownText(a.pose));
   WritePng(a.output, renderer.RenderPanorama(sim::MountPose(pose, 0.0, pano.mount_height_m), pano.Camera()));
   std::cout << "wrote " << a.output << " (" << pano.width << "x" << pano.height << " panorama)\n";
   if (!a.rgbd_output.empty() || !a.depth_output.empty()) {

@@ -1,5 +1,6 @@
 #include "sim_common.h"
 
+#include <cmath>
 #include <filesystem>
 #include <numbers>
 
@@ -36,6 +37,11 @@ sim::Pose2 ParsePoseArg(const std::string& text, const std::string& option) {
   std::vector<double> values;
   if (auto error = config::ParseDoubleList(text, config::Range::Any(), values); error || values.size() != 3) {
     throw UsageError(option + " " + config::QuoteValue(text) + ": expected x,y,yaw_deg (metres, degrees), e.g. 4.5,6,90");
+  }
+  // x and y are checked against the world where it is known
+  // (sim::Renderer::CheckPose: a data error, exit 1).
+  if (!(std::abs(values[2]) <= 360.0)) {
+    throw UsageError(option + " " + config::QuoteValue(text) + ": expected yaw_deg in [-360, 360]");
   }
   return {values[0], values[1], values[2] * std::numbers::pi / 180.0};
 }

@@ -21,8 +21,10 @@ sim::World LoadWorldArg(const std::string& world);
 // In-code defaults when `ini_path` is empty; otherwise the [sim_*] sections
 // of the file, read strictly.
 SimConfig LoadSimConfig(const std::string& ini_path);
-// "x,y,yaw_deg" -> (x, y, yaw in radians). UsageError naming the text
-// otherwise; `option` names the flag in the message (e.g. "--pose").
+// "x,y,yaw_deg" -> (x, y, yaw in radians), finite, yaw_deg in [-360, 360]
+// (whether x, y lie in the world is checked where the world is known:
+// sim::Renderer::CheckPose). UsageError naming the text otherwise; `option`
+// names the flag in the message (e.g. "--pose").
 sim::Pose2 ParsePoseArg(const std::string& text, const std::string& option = "--pose");
 
 // A simulator sink writing every observation to a rawlog.

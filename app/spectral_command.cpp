@@ -88,28 +88,7 @@ std::vector<double> QueryTimes(const PredictArgs& a) {
   std::vector<double> times;
   if (!a.times.empty()) {
     if (a.from || a.to || a.step) throw UsageError("give either --times or --from/--to/--step");
-    // One time in seconds per line; '#' comments and blank lines allowed.
-    const auto bytes = ReadFileBytes(a.times, uint64_t{1} << 32);
-    std::istringstream in(std::string(bytes.begin(), bytes.end()));
-    std::string line;
-    size_t no = 0;
-    while (std::getline(in, line)) {
-      ++no;
-      if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-      std::istringstream fields(line);
-      double t;
-      std::string rest;
-      if (!(fields >> t)) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        throw DataError(a.times + ":" + std::to_string(no) + ": \"" + line +
-                        "\": expected a time in seconds");
-      }
-      if ((fields >> rest) || !(std::abs(t) <= spectral::TimelineLimits{}.max_abs_time_s)) {
-        throw DataError(a.times + ":" + std::to_string(no) + ": \"" + line +
-                        "\": expected one finite time in seconds within ±1e11 s per line");
-      }
-      times.push_back(t);
-    }
+    times = spectral::ReadQueryTimes(a.times);
     return times;
   }
   if (!a.from || !a.to || !a.step) throw UsageError("give --times FILE or all of --from, --to, --step");

@@ -92,7 +92,7 @@ void RunPredict(const PredictArgs& a) {
   if (place == nullptr) {
     std::string names;
     for (const PlaceMap& p : map.places) names += (names.empty() ? "" : ", ") + p.name();
-    throw UsageError("--place \"" + a.place + "\": not in " + a.map + " (places: " + names + ")");
+    throw UsageError("--place \"" + ShownText(a.place) + "\": not in " + a.map + " (places: " + names + ")");
   }
   const int order = a.order < 0 ? map.octree.max_order : a.order;
   if (order > map.octree.max_order) {

@@ -67,7 +67,7 @@ VisionConfig LoadVisionConfig(const std::string& ini_path) {
 }
 
 cv::Mat ReadImage(const std::string& path, int flags) {
-  const std::vector<uint8_t> bytes = ReadFileBytes(path, uint64_t{1} << 31);
+  const std::vector<uint8_t> bytes = ReadFileBytes(path, uint64_t{1} << 31, "an image file");
   cv::Mat image;
   try {
     image = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8UC1,

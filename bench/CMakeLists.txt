@@ -21,3 +21,8 @@ evermap_add_benchmark(navigation SOURCES bench_navigation.cpp DEPS evermap::eval
 target_compile_definitions(bench_navigation PRIVATE EVERMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 evermap_add_benchmark(episodic SOURCES bench_episodic.cpp DEPS evermap::eval)
 target_compile_definitions(bench_episodic PRIVATE EVERMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The year-long soak (soak_year.cpp): built with the benchmarks, run on demand.
+evermap_add_executable(bench_soak
+  SOURCES soak_year.cpp soak/soak_report.cpp soak/soak_office.cpp soak/soak_map.cpp soak/soak_octree.cpp
+  DEPS evermap::map evermap::temporal)
+target_compile_definitions(bench_soak PRIVATE EVERMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

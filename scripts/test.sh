@@ -18,8 +18,14 @@ evermap_setup
 start=$(date +%s)
 if [ "$mode" = sanitize ]; then
   dir="$EVERMAP_ROOT/build-asan"
+  # -O1 with line tables only: half the compile time of -O2 -g, the usual
+  # optimisation level for ASan, and stack traces still name file and line.
   evermap_build "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DEVERMAP_SANITIZERS="address;undefined" -DEVERMAP_BENCHMARKS=OFF
+  # Long simulator runs (ctest label "long") take their shorter variant here;
+  # every one still runs and checks its result (tests/support/test_scale.h).
+  export EVERMAP_TEST_SCALE=short
   # MRPT (not instrumented) keeps singletons alive at exit; leak checks stay on
   # for evermap's own code through the suppressions file.
   export LSAN_OPTIONS="suppressions=$EVERMAP_ROOT/scripts/lsan.supp:print_suppressions=0"

@@ -7,6 +7,7 @@ evermap_add_module(core
     src/error.cpp
     src/file_lock.cpp
     src/ini.cpp
+    src/input_file.cpp
     src/logging.cpp
     src/option_table.cpp
     src/options.cpp
@@ -17,6 +18,7 @@ evermap_add_module(core
     src/signal_cleanup.cpp
     src/std_streams.cpp
     src/text.cpp
+    src/text_lines.cpp
     src/time.cpp
   PUBLIC_DEPS
     Eigen3::Eigen

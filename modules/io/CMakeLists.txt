@@ -3,6 +3,12 @@ evermap_add_module(io
     src/byte_source.cpp
     src/entry_codec.cpp
     src/entry_decoder.cpp
+    src/live_config.cpp
+    src/live_driver.cpp
+    src/live_merger.cpp
+    src/live_recorder.cpp
+    src/live_source.cpp
+    src/live_stop_signal.cpp
     src/observation_source.cpp
     src/rawlog_scan.cpp
     src/rawlog_source.cpp
@@ -14,6 +20,8 @@ evermap_add_module(io
     evermap::core
   PRIVATE_DEPS
     mrpt::obs
+    mrpt::hwdrivers
+    Threads::Threads
     mrpt::maps
     mrpt::serialization
     ZLIB::ZLIB

@@ -5,6 +5,7 @@
 # Value types: poses, graph, node table, adaptive views.
 set(EVERMAP_MAP_TYPE_SOURCES
   src/adaptive_view.cpp
+  src/day_runs.cpp
   src/hybrid_map.cpp
 )
 

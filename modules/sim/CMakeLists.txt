@@ -50,6 +50,7 @@ set(EVERMAP_SIM_ROBOT_SOURCES
   src/range_sensors.cpp
   src/record_options.cpp
   src/recorder.cpp
+  src/renderer_checks.cpp
   src/rig_options.cpp
   src/robot.cpp
   src/route_follower.cpp

@@ -14,6 +14,7 @@
 
 #include "evermap/core/atomic_file.h"
 #include "evermap/core/error.h"
+#include "error_messages.h"
 
 namespace evermap {
 namespace {
@@ -54,18 +55,7 @@ std::string ReadText(const std::string& path) {
   return std::string(bytes.begin(), bytes.end());
 }
 
-std::string IoErrorMessage(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const IoError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected IoError, got: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "expected IoError, nothing was thrown";
-  return {};
-}
+using evermap::testing::IoErrorMessage;
 
 bool RunningAsRoot() { return ::geteuid() == 0; }
 
@@ -240,8 +230,9 @@ TEST(AtomicFile, ReadFileBytesEnforcesTheLimit) {
   // Non-regular files are bounded while reading.
   EXPECT_THROW(ReadFileBytes("/dev/zero", 4096), DataError);
   const std::string msg = IoErrorMessage([&] { ReadFileBytes(dir.File("absent"), 10); });
-  EXPECT_EQ(msg, "cannot open " + dir.File("absent") + ": No such file or directory");
-  EXPECT_THROW(ReadFileBytes(dir.path().string(), 10), IoError);
+  EXPECT_EQ(msg, dir.File("absent") + ": no such file, expected a file");
+  EXPECT_EQ(IoErrorMessage([&] { ReadFileBytes(dir.path().string(), 10, "a model file"); }),
+            dir.path().string() + ": is a directory, expected a model file");
 }
 
 }  // namespace

@@ -363,9 +363,54 @@ TEST(Ini, MalformedLinesAreErrors) {
 
 TEST(IniLoad, UnreadableFileNamesThePath) {
   const std::string path = "/nonexistent/evermap/missing.ini";
-  EXPECT_HAS(ConfigErrorOf([&] { IniFile::Load(path); }),
-             "cannot read config file \"" + path + "\": No such file or directory");
-  EXPECT_HAS(ConfigErrorOf([] { IniFile::Load("/tmp"); }), "cannot read config file \"/tmp\"");
+  EXPECT_EQ(ConfigErrorOf([&] { IniFile::Load(path); }),
+            path + ": no such file, expected an INI configuration file");
+  EXPECT_EQ(ConfigErrorOf([] { IniFile::Load("/tmp"); }), "/tmp: is a directory, expected an INI configuration file");
+}
+
+// Issue 18 row 18 / item 3: the INI text budget (kIniTextLimits: lines of
+// 4096 bytes, 16 MiB in all) and names echoed cut (text.h ShownText).
+TEST(IniLoad, TextIsBoundedByLineAndSize) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("evermap_test_ini_budget_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "big.ini").string();
+  std::ofstream(path) << "[s]\n" << std::string(10 << 20, 'k') << " = 1\n";
+  std::string msg = ConfigErrorOf([&] { IniFile::Load(path); });
+  EXPECT_EQ(msg, path + ":2: a line longer than 4096 bytes; expected \"key = value\", \"[section]\" or a comment");
+  {
+    std::ofstream big(path);
+    for (int i = 0; i < 17 * 1024; ++i) big << "; " << std::string(1021, 'c') << "\n";  // 17 MiB of comments
+  }
+  msg = ConfigErrorOf([&] { IniFile::Load(path); });
+  EXPECT_HAS(msg, path + ": more than 16777216 bytes, the most an INI file may hold (read up to line 16385)");
+  // /dev/zero is one endless line.
+  EXPECT_HAS(ConfigErrorOf([] { IniFile::Load("/dev/zero"); }), "/dev/zero:1: a line longer than 4096 bytes");
+  std::filesystem::remove_all(dir);
+  // The same budget applies to text parsed from memory.
+  EXPECT_HAS(ConfigErrorOf([] { Parse("[s]\nk = " + std::string(5000, 'v') + "\n"); }),
+             "ini/map.ini:2: a line longer than 4096 bytes");
+}
+
+TEST(Ini, LongNamesAreEchoedCut) {
+  const std::string key(4000, 'k');
+  const std::string shown = std::string(80, 'k') + "\u2026 (4000 bytes)";
+  // Unknown key.
+  const IniFile ini = Parse("[s]\n" + key + " = 1\n");
+  ini.Section("s");
+  std::string msg = ConfigErrorOf([&] { ini.ExpectAllConsumed(); });
+  EXPECT_EQ(msg, "ini/map.ini [s] " + shown + " = \"1\": unknown key");
+  // Duplicate key and section.
+  msg = ConfigErrorOf([&] { Parse("[s]\n" + key + " = 1\n" + key + " = 2\n"); });
+  EXPECT_EQ(msg, "ini/map.ini [s] " + shown + ": duplicate key (already set as \"" + shown +
+                     "\"; MRPT would silently keep the last value)");
+  const std::string section(3000, 's');
+  msg = ConfigErrorOf([&] { Parse("[" + section + "]\n[" + section + "]\n"); });
+  EXPECT_HAS(msg, "duplicate section [" + std::string(80, 's') + "\u2026 (3000 bytes)]");
+  EXPECT_LT(msg.size(), 400u);
+  // A long value is cut the same way (QuoteValue).
+  msg = ConfigErrorOf([&] { Parse("[s]\nk = " + std::string(3000, '9') + "x\n").Section("s").GetDouble("k"); });
+  EXPECT_HAS(msg, "k = \"" + std::string(80, '9') + "\"\u2026 (3001 bytes): expected a number");
 }
 
 TEST(IniLoad, LoadsAFileAndNamesItInMessages) {

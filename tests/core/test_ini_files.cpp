@@ -90,9 +90,13 @@ std::vector<std::filesystem::path> ShippedIniFiles() {
     // check, by navigation::NavigationConfig::Load (NavigationFileLoads);
     // places_features.ini, whose sections reuse the vision option structs
     // under places_* names, by temporal::FeaturePlaceConfig::FromIni
-    // (FeaturePlaceOptions.ShippedIniLoadsStrictly in tests/temporal).
+    // (FeaturePlaceOptions.ShippedIniLoadsStrictly in tests/temporal);
+    // live*.ini, rawlog-grabber files whose sensor sections only MRPT's
+    // drivers can check, by `evermap live` (LiveCli.ShippedExampleIniRuns in
+    // tests/e2e).
     if (e.path().parent_path().filename() == "worlds") continue;
     if (e.path().filename() == "places_features.ini") continue;
+    if (e.path().filename().string().rfind("live", 0) == 0) continue;
     if (e.path().filename() == "places.ini") continue;
     if (e.path().filename() == "navigation.ini") continue;
     if (e.path().extension() == ".ini") files.push_back(e.path());

@@ -212,7 +212,7 @@ TEST(Messages, FormatNumberIsShortestRoundTrip) {
 TEST(Messages, QuoteValueEscapesAndTruncates) {
   EXPECT_EQ(QuoteValue("a\"b\\c"), "\"a\\\"b\\\\c\"");
   EXPECT_EQ(QuoteValue(std::string("\x01\n", 2)), "\"\\x01\\x0a\"");
-  EXPECT_EQ(QuoteValue(std::string(100, 'z')), "\"" + std::string(80, 'z') + "...\"");
+  EXPECT_EQ(QuoteValue(std::string(100, 'z')), "\"" + std::string(80, 'z') + "\"\u2026 (100 bytes)");
 }
 
 TEST(Messages, SuggestNameFindsCloseNamesOnly) {

@@ -4,6 +4,7 @@ evermap_add_test(e2e
     test_bundle_lock_cli.cpp
     test_cli.cpp
     test_experiment_cli.cpp
+    test_live_cli.cpp
     test_map_cli.cpp
     test_navigate_cli.cpp
     test_places_cli.cpp
@@ -16,6 +17,7 @@ evermap_add_test(e2e
     test_temporal_cli.cpp
     test_vision_cli.cpp
   DEPS evermap::test_support evermap::test_panoramas evermap::test_store_fixtures evermap::map
+    evermap::sim evermap::test_sim_keyframes
     nlohmann_json::nlohmann_json
     evermap::vision evermap::io opencv_core opencv_imgproc opencv_imgcodecs mrpt::opengl mrpt::obs
   LABELS e2e)

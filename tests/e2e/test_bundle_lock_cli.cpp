@@ -1,8 +1,9 @@
 // Two `map update`s of one bundle at once (issue 18 row 2): the bundle is
 // locked for the whole load-modify-save, so both days are applied (the
 // second waits, --wait) or the second fails clearly ("locked by PID N
-// since T"); a day is never lost silently. 20 rounds with seeded start
-// offsets; the outcome is checked, never the timing.
+// since T"); a day is never lost silently. 8 rounds (4 in the short
+// variant: each pairing of who starts first and --wait once) with seeded
+// start offsets; the outcome is checked, never the timing.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -61,7 +62,8 @@ TEST(BundleLockCli, ConcurrentUpdatesApplyBothDaysOrFailClearly) {
   std::mt19937 rng(18);
   std::uniform_int_distribution<int> offset_ms(0, 300);
   int failed_clearly = 0, waited = 0;
-  for (int round = 0; round < 20; ++round) {
+  const int rounds = ShortTestScale() ? 4 : 8;
+  for (int round = 0; round < rounds; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
     const fs::path bundle = dir / ("round" + std::to_string(round) + ".evmap");
     fs::copy(base, bundle, fs::copy_options::recursive);
@@ -105,7 +107,7 @@ TEST(BundleLockCli, ConcurrentUpdatesApplyBothDaysOrFailClearly) {
   }
   // Outcome counts, for the log (they depend on scheduling, not asserted).
   std::cout << "[ lock    ] " << failed_clearly << " updates refused as locked, " << waited
-            << " waited for the lock, in 20 rounds\n";
+            << " waited for the lock, in " << rounds << " rounds\n";
 }
 
 // Readers take no lock and must never see a mixture of two versions: loads

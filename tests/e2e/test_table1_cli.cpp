@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli.h"
 
@@ -65,6 +66,30 @@ TEST(Table1Cli, WritesTheReport) {
   }
   const std::string csv = Slurp(out / "table1.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2 * 5);
+  // Every trial: 48 frames x 5 orders, the columns of `temporal localise`,
+  // and as many wrong rows as the summary's errors.
+  for (const char* modality : {"images", "occupancy"}) {
+    for (const char* horizon : {"next_day", "far_day"}) {
+      SCOPED_TRACE(std::string(modality) + " " + horizon);
+      std::ifstream in(out / ("trials_" + std::string(modality) + "_" + horizon + ".csv"));
+      std::string line;
+      ASSERT_TRUE(std::getline(in, line));
+      EXPECT_EQ(line.rfind("stamp,order,truth,chosen,correct,d_kitchen,", 0), 0u) << line;
+      uint64_t rows = 0, wrong = 0;
+      while (std::getline(in, line)) {
+        std::vector<std::string> fields;
+        std::stringstream row(line);
+        for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+        ASSERT_EQ(fields.size(), 5u + 8u) << line;  // stamp..correct, a distance per place
+        ++rows;
+        wrong += fields[4] == "0";
+      }
+      EXPECT_EQ(rows, 48u * 5);
+      uint64_t errors = 0;
+      for (const auto& o : j[modality][horizon]["orders"]) errors += o["errors"].get<uint64_t>();
+      EXPECT_EQ(wrong, errors);
+    }
+  }
   const std::string md = Slurp(out / "report.md");
   EXPECT_NE(md.find("| model | order | images, next day | images, 7 days later |"), std::string::npos) << md;
   EXPECT_NE(md.find(" / 35 % |"), std::string::npos);  // the paper's static image figure beside ours

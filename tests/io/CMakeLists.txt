@@ -1,5 +1,7 @@
 evermap_add_test(io
   SOURCES
+    test_live_config.cpp
+    test_live_source.cpp
     test_observation_source.cpp
     test_rawlog_corruption.cpp
     test_rawlog_datasets.cpp

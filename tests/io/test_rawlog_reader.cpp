@@ -1,8 +1,12 @@
 // ReadObservations: every observation of a clean rawlog, in order, in both
 // rawlog formats; a damaged file is refused before anything is delivered.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <filesystem>
 #include <map>
+#include <string>
+#include <vector>
 
 #include <mrpt/obs/CObservation.h>
 #include <mrpt/obs/CObservationImage.h>
@@ -63,6 +67,37 @@ TEST(RawlogReader, ATruncatedFileIsRefusedBeforeAnyObservation) {
   EXPECT_THROW(ReadObservations((dir / "missing.rawlog").string(), RawlogScanOptions{},
                                 [](uint64_t, const auto&) {}),
                IoError);
+}
+
+// Issue 18 row 17: a path that is not a rawlog file is named as such before
+// any decoder process runs (it used to read "entry 0 ... is corrupt: the
+// decoder process failed (exit code 70)").
+TEST(RawlogReader, PathsThatAreNotRawlogFilesAreNamed) {
+  evermap::testing::TempDir dir;
+  const std::string somedir = (dir / "somedir").string();
+  std::filesystem::create_directory(somedir);
+  const std::string fifo = (dir / "pipe.rawlog").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {somedir + "/", somedir + "/: is a directory, expected a rawlog file"},
+      {fifo, fifo + ": is a FIFO, expected a rawlog file (a regular file)"},
+      {"/dev/zero", "/dev/zero: is a character device, expected a rawlog file (a regular file)"},
+      {(dir / "none.rawlog").string(), (dir / "none.rawlog").string() + ": no such file, expected a rawlog file"},
+  };
+  for (const auto& [path, message] : cases) {
+    for (const bool scan_only : {true, false}) {
+      try {
+        if (scan_only) {
+          ScanRawlog(path, RawlogScanOptions{}, [](const EntryInfo&) {});
+        } else {
+          ReadObservations(path, RawlogScanOptions{}, [](uint64_t, const auto&) {});
+        }
+        ADD_FAILURE() << path << ": no error";
+      } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()), message);
+      }
+    }
+  }
 }
 
 }  // namespace

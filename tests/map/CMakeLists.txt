@@ -17,7 +17,7 @@ evermap_add_executable(test_map_pipeline_sim
   SOURCES test_pipeline_sim.cpp
   DEPS evermap::map evermap::test_sim_keyframes GTest::gtest GTest::gtest_main)
 add_test(NAME PipelineSim COMMAND test_map_pipeline_sim WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-set_tests_properties(PipelineSim PROPERTIES LABELS map)
+set_tests_properties(PipelineSim PROPERTIES LABELS "map;long")
 
 # Pose graph, Ceres optimiser, .graph files, the map bundle.
 evermap_add_test(map_store
@@ -29,3 +29,5 @@ evermap_add_test(map_store
     test_map_bundle.cpp
   DEPS evermap::map evermap::test_support evermap::test_store_fixtures nlohmann_json::nlohmann_json
   LABELS map)
+# The history tests in test_map_bundle.cpp encode old formats with the codec.
+target_include_directories(test_map_store PRIVATE ${PROJECT_SOURCE_DIR}/modules/map/src)

@@ -7,7 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <random>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "evermap/core/error.h"
 #include "evermap/core/sha256.h"
@@ -198,6 +202,79 @@ TEST_F(BundleCorruption, UnsupportedFormatVersion) {
   const std::string text = j.dump();
   testing::WriteBytes(bundle / "manifest.json", std::vector<uint8_t>(text.begin(), text.end()));
   ExpectRejected(bundle, "manifest.json", "future format version");
+}
+
+// Issue 18 row 18 (b): every manifest field is validated strictly - the
+// message names manifest.json, the field and the expected form.
+TEST_F(BundleCorruption, ManifestFieldsAreValidatedStrictly) {
+  using Edit = std::function<void(nlohmann::json&)>;
+  const std::string sha_a = std::string(64, 'a');
+  const std::vector<std::tuple<std::string, Edit, std::string>> cases = {
+      {"saved_utc yesterday", [](auto& j) { j["saved_utc"] = "yesterday"; },
+       "manifest.json: field \"saved_utc\" = \"yesterday\": expected an ISO-8601 UTC time "
+       "YYYY-MM-DDTHH:MM:SS[.fff]Z, e.g. 2026-11-03T10:00:00.000Z"},
+      {"saved_utc without Z", [](auto& j) { j["saved_utc"] = "2026-11-03T10:00:00.000"; }, "field \"saved_utc\""},
+      {"saved_utc no calendar day", [](auto& j) { j["saved_utc"] = "2026-02-30T10:00:00Z"; }, "field \"saved_utc\""},
+      {"saved_utc hour 25", [](auto& j) { j["saved_utc"] = "2026-02-03T25:00:00Z"; }, "field \"saved_utc\""},
+      {"saved_utc a number", [](auto& j) { j["saved_utc"] = 1700000000; }, "field \"saved_utc\" must be a string"},
+      {"format_version 0", [](auto& j) { j["format_version"] = 0; }, "format_version 0 is not supported"},
+      {"format_version 1.5", [](auto& j) { j["format_version"] = 1.5; },
+       "field \"format_version\" = 1.5: expected a non-negative integer"},
+      {"format_version text", [](auto& j) { j["format_version"] = "1"; }, "field \"format_version\" = \"1\""},
+      {"negative count", [](auto& j) { j["counts"]["nodes"] = -4; },
+       "manifest.json counts: field \"nodes\" = -4: expected a non-negative integer <= 1099511627776"},
+      {"huge count", [](auto& j) { j["counts"]["edges"] = uint64_t{1} << 50; }, "field \"edges\" = 1125899906842624"},
+      {"unknown count", [](auto& j) { j["counts"]["extra"] = 1; }, "manifest.json counts: unknown field \"extra\""},
+      {"unknown top-level field", [](auto& j) { j["comment"] = "hi"; }, "manifest.json: unknown field \"comment\""},
+      {"empty software", [](auto& j) { j["created_by"]["software"] = ""; },
+       "manifest.json created_by: field \"software\" = \"\": expected 1..200 printable ASCII characters"},
+      {"control bytes in version", [](auto& j) { j["created_by"]["version"] = "1\n2"; }, "field \"version\" = \"1\\x0a2\""},
+      {"sha256 upper case", [&](auto& j) { j["files"]["map.evmm"]["sha256"] = std::string(64, 'A'); },
+       "files \"map.evmm\": sha256 = \"" + std::string(64, 'A') + "\": expected 64 lower-case hex digits"},
+      {"sha256 short", [&](auto& j) { j["files"]["map.evmm"]["sha256"] = sha_a.substr(1); }, "sha256 = \""},
+      {"file size 2^60", [](auto& j) { j["files"]["nodes.evmn"]["size"] = uint64_t{1} << 60; },
+       "files \"nodes.evmn\": field \"size\" = 1152921504606846976: expected a non-negative integer <= 17179869184"},
+      {"unknown file field", [](auto& j) { j["files"]["graph.graph"]["mtime"] = 3; }, "unknown field \"mtime\""},
+      {"long unknown file", [](auto& j) { j["files"][std::string(5000, 'f')] = nlohmann::json::object(); },
+       "files \"" + std::string(80, 'f') + "\u2026 (5000 bytes)\": not a file of a map bundle"},
+  };
+  for (const auto& [what, edit, expected] : cases) {
+    const fs::path bundle = Copy();
+    const auto bytes = testing::ReadBytes(bundle / "manifest.json");
+    auto j = nlohmann::json::parse(bytes.begin(), bytes.end());
+    edit(j);
+    const std::string text = j.dump(2);
+    testing::WriteBytes(bundle / "manifest.json", std::vector<uint8_t>(text.begin(), text.end()));
+    try {
+      (void)ReadBundleManifest(bundle.string());
+      ADD_FAILURE() << what << ": accepted";
+    } catch (const DataError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(expected), std::string::npos) << what << ": " << m;
+      EXPECT_EQ(m.rfind((bundle / "manifest.json").string(), 0), 0u) << what << ": " << m;
+      EXPECT_LT(m.size(), 600u) << what;
+    }
+    ExpectRejected(bundle, "manifest.json", what);
+  }
+}
+
+TEST_F(BundleCorruption, ManifestWithDuplicateFieldsIsRejected) {
+  const fs::path bundle = Copy();
+  const auto bytes = testing::ReadBytes(bundle / "manifest.json");
+  std::string text(bytes.begin(), bytes.end());
+  // A second saved_utc after the first: JSON parsers silently keep one.
+  text.insert(text.find('{') + 1, "\n  \"saved_utc\": \"2020-01-01T00:00:00.000Z\",");
+  testing::WriteBytes(bundle / "manifest.json", std::vector<uint8_t>(text.begin(), text.end()));
+  try {
+    (void)ReadBundleManifest(bundle.string());
+    ADD_FAILURE() << "accepted";
+  } catch (const DataError& e) {
+    EXPECT_EQ(std::string(e.what()), (bundle / "manifest.json").string() + ": duplicate field \"saved_utc\"");
+  }
+  // What SaveBundle writes passes: the good bundle's saved_utc is a UTC time.
+  const BundleManifest good = ReadBundleManifest(original_.string());
+  EXPECT_EQ(good.saved_utc.size(), 24u) << good.saved_utc;
+  EXPECT_EQ(good.saved_utc.back(), 'Z');
 }
 
 }  // namespace

@@ -77,6 +77,7 @@ TEST(MapOptions, ReadsEveryKey) {
       "[map_teach]\nnode_spacing_m = 1.5\nsimilarity_drop_min = 20\nvisual_yaw_std_deg = "
       "4\noptimise = false\n"
       "[map_update]\nday_boundary_h = 3\nmin_matches = 12\nmatch_inlier_threshold_deg = 2\nviews_per_node = 2\n"
+      "history_days = 30\n"
       "[map_localise]\nmode = static\nshortlist_size = 5\nseed = 9\n"
       "[memory]\nstm_stages = 2\n",
       "test.ini");
@@ -88,6 +89,7 @@ TEST(MapOptions, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(o.update.day_boundary_h, 3.0);
   EXPECT_EQ(o.update.min_matches, 12);
   EXPECT_EQ(o.update.views_per_node, 2);
+  EXPECT_EQ(o.update.history_days, 30);
   EXPECT_EQ(o.localise.mode, ViewMode::kStatic);
   EXPECT_EQ(o.localise.shortlist_size, 5);
   EXPECT_EQ(o.localise.seed, 9u);
@@ -110,6 +112,8 @@ TEST(MapOptions, BadValuesNameTheKey) {
             std::string::npos);
   EXPECT_NE(message("[map_localise]\nmode = dynamic\n").find("mode"), std::string::npos);
   EXPECT_NE(message("[map_update]\nviews_per_node = 0\n").find("views_per_node"), std::string::npos);
+  EXPECT_NE(message("[map_update]\nhistory_days = 0\n").find("history_days"), std::string::npos);
+  EXPECT_NE(message("[map_update]\nhistory_days = 100001\n").find("history_days"), std::string::npos);
   EXPECT_NE(message("[map_teach]\nnode_spacing_m = 1\nmin_node_gap_m = 2\n").find("min_node_gap_m"),
             std::string::npos);
 }
@@ -119,6 +123,8 @@ TEST(MapOptions, ShippedIniLoadsCompletely) {
       config::IniFile::Load((evermap::testing::SourceDir() / "ini" / "map.ini").string());
   const PipelineOptions o = PipelineOptionsFromIni(ini);
   EXPECT_DOUBLE_EQ(o.teach.node_spacing_m, TeachOptions{}.node_spacing_m);
+  EXPECT_EQ(o.update.views_per_node, UpdateOptions{}.views_per_node);
+  EXPECT_EQ(o.update.history_days, UpdateOptions{}.history_days);
   EXPECT_EQ(o.localise.mode, ViewMode::kAdaptive);
   EXPECT_EQ(o.optimiser.loss, GraphLoss::kCauchy);
   // The vision sections the map commands read beside them (app/map_input.cpp).

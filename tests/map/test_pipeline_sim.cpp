@@ -1,5 +1,5 @@
 // The map pipelines on simulator data: teach on the shipped teach run, then
-// ten route days with the office's daily changes (recorded here through the
+// ten route days (six in the short variant) with the office's daily changes (recorded here through the
 // simulator), localisation accuracy against ground truth and the paper's
 // effect (Dayoub et al. §4): the adaptive view becomes more similar to the
 // day's views than the static teach view.
@@ -28,7 +28,10 @@ namespace {
 
 using testing::SimRun;
 
-constexpr int kRouteDays = 10;
+// Ten route days; six in the short variant (EVERMAP_TEST_SCALE=short), the
+// fewest that still hold two days after the first adapted one (n = 3 STM
+// stages: the fifth update is the first where the views may differ).
+const int kRouteDays = evermap::testing::ShortTestScale() ? 6 : 10;
 
 struct Fixture {
   PipelineOptions options;

@@ -30,4 +30,4 @@ evermap_add_executable(test_navigation_closed_loop
   DEPS evermap::eval evermap::navigation evermap::test_sim_keyframes evermap::test_support GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_navigation_closed_loop PRIVATE EVERMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME NavigationClosedLoop COMMAND test_navigation_closed_loop WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-set_tests_properties(NavigationClosedLoop PROPERTIES LABELS "navigation;sim")
+set_tests_properties(NavigationClosedLoop PROPERTIES LABELS "navigation;sim;long")

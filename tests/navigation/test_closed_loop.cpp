@@ -6,13 +6,17 @@
 //
 // Every test reads one fixture built once (SetUpTestSuite), so
 // tests/navigation/CMakeLists.txt runs this program as one ctest entry. The
-// figures are printed so the closing notes can quote them.
+// figures are printed so the closing notes can quote them. The short variant
+// (EVERMAP_TEST_SCALE=short, the sanitizer pass) drives 7 of the 10 routes:
+// the weekend run adaptive only, the parcel beside the leg with the paper's
+// rules only; every test still drives and checks at least one route.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "evermap/core/angles.h"
 #include "evermap/core/time.h"
@@ -119,7 +123,9 @@ TEST_F(ClosedLoop, WeekdayStaticAndAdaptive) {
 }
 
 TEST_F(ClosedLoop, WeekendStaticAndAdaptive) {
-  ExpectGoodRun(Drive(*g->office, "2026-11-07T11:00", map::ViewMode::kStatic, AvoidStrategy::kPaper, 3));
+  if (!evermap::testing::ShortTestScale()) {
+    ExpectGoodRun(Drive(*g->office, "2026-11-07T11:00", map::ViewMode::kStatic, AvoidStrategy::kPaper, 3));
+  }
   ExpectGoodRun(Drive(*g->office, "2026-11-07T11:00", map::ViewMode::kAdaptive, AvoidStrategy::kPaper, 4));
 }
 
@@ -139,7 +145,9 @@ TEST_F(ClosedLoop, ThePaperRuleAloneStraysFurtherThanWithTheLateralCorrection) {
 
 TEST_F(ClosedLoop, TheParcelBesideTheEastLegIsPassedByBothStrategies) {
   // Day 27 (2026-11-28): the world delivers the parcel beside the east leg.
-  for (AvoidStrategy avoid : {AvoidStrategy::kPaper, AvoidStrategy::kPtg}) {
+  std::vector<AvoidStrategy> strategies = {AvoidStrategy::kPaper, AvoidStrategy::kPtg};
+  if (evermap::testing::ShortTestScale()) strategies.pop_back();
+  for (AvoidStrategy avoid : strategies) {
     const eval::SimNavigationRun run = Drive(*g->office, "2026-11-28T12:00", map::ViewMode::kAdaptive, avoid, 6);
     EXPECT_EQ(run.metrics.collisions, 0) << AvoidStrategyName(avoid);
     EXPECT_EQ(run.outcome, RunOutcome::kArrived) << AvoidStrategyName(avoid) << ": " << run.reason;

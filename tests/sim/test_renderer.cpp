@@ -14,6 +14,7 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "evermap/core/error.h"
 #include "evermap/sim/renderer.h"
 
 namespace {
@@ -119,6 +120,58 @@ TEST(Renderer, PanoramaPixelOfBoxFollowsEquirectConvention) {
       }
     }
   }
+}
+
+// Issue 18 row 8: a pose far outside the world used to abort inside Embree.
+// Every renderer entry point refuses non-finite poses and poses beyond the
+// scene's bounding box plus Renderer::kPoseMarginM, naming the region.
+TEST(Renderer, PosesOutsideTheWorldAreDataErrors) {
+  const Renderer renderer(SmallOffice(0.5f, 0.5f));
+  // The office spans x in [-3.2, 3.2], y in [-2.7, 2.7], z in [-0.1, 2.8].
+  const Eigen::AlignedBox3d& region = renderer.PoseRegion();
+  EXPECT_NEAR(region.min().x(), -3.2 - Renderer::kPoseMarginM, 1e-9);
+  EXPECT_NEAR(region.max().y(), 2.7 + Renderer::kPoseMarginM, 1e-9);
+  EXPECT_NEAR(region.max().z(), 2.8 + Renderer::kPoseMarginM, 1e-9);
+  const EquirectCamera pano = EquirectCamera::SquarePixels(128, 40);
+  const PinholeCamera pinhole;
+  const auto message = [](const auto& fn) -> std::string {
+    try {
+      fn();
+    } catch (const evermap::DataError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(1e20, 4.5, 1.2), Eigen::Vector3d(0, -1004, 1.2),
+                                   Eigen::Vector3d(0, 0, 1e9)}) {
+    const Eigen::Isometry3d pose = Pose(p.x(), p.y(), p.z(), 0.0);
+    const std::string m = message([&] { renderer.RenderPanorama(pose, pano); });
+    EXPECT_NE(m.find("panorama camera pose: position ("), std::string::npos) << m;
+    EXPECT_NE(m.find("is outside the region the simulator renders: x in [-1003.2, 1003.2], y in [-1002.7, 1002.7], "
+                     "z in [-1000.1, 1002.8] m (the world's bounding box plus 1000 m)"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(message([&] { renderer.RenderPanoramaIds(pose, pano); }).find("outside the region"), std::string::npos);
+    EXPECT_NE(message([&] { renderer.RenderRgbd(pose, pinhole, 5.0); }).find("RGB-D camera pose: position"),
+              std::string::npos);
+    EXPECT_NE(message([&] { renderer.Cast({{p, {1, 0, 0}}}, 5.0); }).find("ray 0 origin: position"),
+              std::string::npos);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Isometry3d nan_x = Eigen::Isometry3d::Identity();
+  nan_x.translation() = Eigen::Vector3d(nan, 0, 1);
+  EXPECT_EQ(message([&] { renderer.RenderPanorama(nan_x, pano); }),
+            "panorama camera pose: position (nan, 0, 1) m is not finite");
+  EXPECT_EQ(message([&] { renderer.RenderPanorama(Pose(0, 0, 1, nan), pano); }),
+            "panorama camera pose: the orientation is not finite");
+  EXPECT_EQ(message([&] { renderer.Cast({{{0, 0, 1}, {nan, 0, 0}}}, 5.0); }), "ray 0: direction is not finite");
+  EXPECT_EQ(message([&] { renderer.Cast({{{0, 0, 1}, {1, 0, 0}}}, nan); }),
+            "ray max_range_m nan: expected a range > 0 m");
+  EXPECT_EQ(message([&] { renderer.RenderRgbd(Pose(0, 0, 1, 0), pinhole, -1.0); }),
+            "RGB-D max_range_m -1: expected a range > 0 m");
+  // Inside the margin, far from every box: rendered, nothing hit.
+  const cv::Mat far = renderer.RenderPanoramaIds(Pose(900, 0, 1.2, 0), pano);
+  EXPECT_EQ(cv::countNonZero(far), 0);
 }
 
 TEST(Renderer, RgbdDepthToPerpendicularWallIsConstant) {

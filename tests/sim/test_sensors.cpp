@@ -9,6 +9,7 @@
 #include <mrpt/kinematics/CVehicleVelCmd_DiffDriven.h>
 #include <mrpt/maps/CSimplePointsMap.h>
 
+#include "evermap/core/error.h"
 #include "evermap/sim/environment.h"
 #include "evermap/sim/range_sensors.h"
 #include "evermap/sim/renderer.h"
@@ -95,6 +96,26 @@ TEST(Sonar, NoiseHasTheConfiguredSpread) {
   }
   EXPECT_NEAR(sum / n, 0.0, 0.003);
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.02, 0.002);
+}
+
+// Issue 18 row 8: the range sensors refuse a robot far outside the world.
+TEST(Sonar, RobotPosesOutsideTheWorldAreDataErrors) {
+  const Renderer renderer(Room());
+  std::mt19937_64 rng(1);
+  for (const Pose2& pose : {Pose2(1e20, 4.5, 0.0), Pose2(4.0, -2000.0, 0.0), Pose2(4.0, 2.5, std::nan(""))}) {
+    try {
+      SenseSonar(renderer, pose, ExactSonar(), rng);
+      ADD_FAILURE() << "no error for " << pose.transpose();
+    } catch (const DataError& e) {
+      EXPECT_NE(std::string(e.what()).find("sonar: robot pose"), std::string::npos) << e.what();
+    }
+    try {
+      SenseLaser(renderer, pose, LaserOptions{}, rng);
+      ADD_FAILURE() << "no error for " << pose.transpose();
+    } catch (const DataError& e) {
+      EXPECT_NE(std::string(e.what()).find("laser: robot pose"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Laser, RangesMatchObliqueWallDistances) {

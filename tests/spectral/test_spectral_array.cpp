@@ -206,5 +206,70 @@ TEST(SpectralArray, SerializeRoundTripAndRejectsCorruption) {
   EXPECT_THROW(SpectralArray::Deserialize(rb), DataError);
 }
 
+// The gain and components of every state of two arrays, compared exactly.
+void ExpectSameStates(const SpectralArray& a, const SpectralArray& b, const std::vector<uint32_t>& b_of_a) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t s = 0; s < a.size(); ++s) {
+    ASSERT_EQ(a.Gain(s), b.Gain(b_of_a[s])) << "state " << s;
+    const auto ca = a.ComponentsOf(s), cb = b.ComponentsOf(b_of_a[s]);
+    ASSERT_EQ(ca.size(), cb.size()) << "state " << s;
+    for (size_t i = 0; i < ca.size(); ++i) {
+      ASSERT_EQ(ca[i].candidate, cb[i].candidate);
+      ASSERT_EQ(ca[i].re, cb[i].re);
+      ASSERT_EQ(ca[i].im, cb[i].im);
+    }
+  }
+}
+
+TEST(SpectralArray, StatesAddedWhileObservingFitAsIfKnownFromTheStart) {
+  // States discovered one by one (the streaming octree builder): state s is
+  // added just before its first observation.
+  const NonUniformOptions o = Fixture::MakeOptions(3);
+  const size_t n = 24;
+  SpectralArrayBuilder upfront(n, o, kT0), grown(0, o, kT0);
+  std::mt19937_64 rng(5);
+  std::bernoulli_distribution seen(0.7);
+  std::vector<StateValue> batch;
+  for (double t = kT0; t < kT0 + 2 * kWeek; t += 1800) {
+    batch.clear();
+    const size_t known = std::min(n, static_cast<size_t>((t - kT0) / kDay) * 2 + 1);
+    for (uint32_t s = 0; s < known; ++s) {
+      if (seen(rng)) batch.push_back({s, Truth(s, t)});
+    }
+    if (grown.size() < known) grown.AddStates(known - grown.size());
+    upfront.Add(t, batch);
+    grown.Add(t, batch);
+  }
+  grown.AddStates(n - grown.size());
+  std::vector<uint32_t> same(n);
+  for (uint32_t s = 0; s < n; ++s) same[s] = s;
+  ExpectSameStates(upfront.Finish(), grown.Finish(), same);
+  EXPECT_GT(grown.Finish().dynamic_count(), 0u);
+}
+
+TEST(SpectralArray, RenumberedMovesEveryStateWithItsModel) {
+  Fixture f(12, 3, 9);
+  const SpectralArray a = f.builder.Finish();
+  ASSERT_GT(a.dynamic_count(), 2u);
+  std::vector<uint32_t> to(a.size());
+  for (uint32_t s = 0; s < to.size(); ++s) to[s] = static_cast<uint32_t>((s * 5 + 3) % to.size());
+  const SpectralArray b = a.Renumbered(to);
+  ExpectSameStates(a, b, to);
+  EXPECT_EQ(b.dynamic_count(), a.dynamic_count());
+  EXPECT_EQ(b.component_count(), a.component_count());
+  const double t = kT0 + 3 * kWeek + 7 * 3600;
+  for (uint32_t s = 0; s < a.size(); ++s) EXPECT_EQ(a.EstimateRaw(s, t), b.EstimateRaw(to[s], t));
+  // It serialises like any array (dynamic states ascending).
+  ByteWriter w;
+  b.Serialize(w);
+  ByteReader r(w.bytes(), "renumbered");
+  EXPECT_NO_THROW(SpectralArray::Deserialize(r));
+
+  std::vector<uint32_t> twice = to;
+  twice[1] = twice[0];
+  EXPECT_THROW(a.Renumbered(twice), DataError);
+  EXPECT_THROW(a.Renumbered(std::vector<uint32_t>(a.size() - 1, 0)), DataError);
+}
+
 }  // namespace
 }  // namespace evermap::spectral

@@ -34,4 +34,6 @@ std::string ConfigErrorOf(const std::function<void()>& fn) {
   return MessageOf<ConfigError>(fn, "ConfigError");
 }
 
+std::string IoErrorMessage(const std::function<void()>& fn) { return MessageOf<IoError>(fn, "IoError"); }
+
 }  // namespace evermap::testing

@@ -16,4 +16,7 @@ std::string DataErrorMessage(const std::function<void()>& fn);
 // Expects evermap::ConfigError (core/error.h).
 std::string ConfigErrorOf(const std::function<void()>& fn);
 
+// Expects evermap::IoError (core/error.h).
+std::string IoErrorMessage(const std::function<void()>& fn);
+
 }  // namespace evermap::testing

@@ -7,11 +7,23 @@
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace evermap::testing {
 
 std::filesystem::path SourceDir() { return EVERMAP_SOURCE_DIR; }
 std::filesystem::path BinaryDir() { return EVERMAP_BINARY_DIR; }
+
+bool ShortTestScale() {
+  static const bool is_short = [] {
+    const char* scale = std::getenv("EVERMAP_TEST_SCALE");
+    if (scale == nullptr || std::string(scale).empty() || std::string(scale) == "full") return false;
+    if (std::string(scale) == "short") return true;
+    throw std::invalid_argument("EVERMAP_TEST_SCALE=" + std::string(scale) +
+                                ": expected \"short\" or \"full\"");
+  }();
+  return is_short;
+}
 
 TempDir::TempDir() {
   const auto base = std::filesystem::temp_directory_path();

@@ -16,6 +16,13 @@ inline const std::filesystem::path kMrptDatasets = "/usr/share/mrpt/datasets";
 std::filesystem::path SourceDir();
 std::filesystem::path BinaryDir();
 
+// The scale of the long simulator runs (ctest label "long"): the full run
+// unless the environment sets EVERMAP_TEST_SCALE=short, as the sanitizer pass
+// of scripts/test.sh does. A short variant runs fewer simulated days or
+// rounds and still checks its results; nothing is skipped. Any other value
+// than "short" or "full" is a fatal error of the test run.
+bool ShortTestScale();
+
 // A fresh, empty directory removed again when the object goes away.
 class TempDir {
  public:

@@ -14,6 +14,7 @@
 #include "evermap/core/options.h"
 #include "evermap/temporal/feature_place.h"
 #include "evermap/temporal/frame.h"
+#include "evermap/temporal/place_feature_frames.h"
 #include "evermap/vision/matching.h"
 #include "evermap/vision/pinhole_features.h"
 #include "feature_scene.h"
@@ -184,6 +185,7 @@ TEST(FeaturePlace, GapsDoNotBiasThePrediction) {
 TEST(FeaturePlace, PredictedSetsFollowTheRule) {
   const FeaturePlace& place = TrainedPlace();
   FeaturePredictionOptions threshold;
+  threshold.rule = PredictionRule::kThreshold;
   const auto day = place.PredictedSet(ToUnixSeconds(kTuesday10), 4, threshold);
   const auto night = place.PredictedSet(ToUnixSeconds(kTuesday02), 4, threshold);
   EXPECT_GE(day.size(), 60u);
@@ -299,15 +301,23 @@ TEST(FeaturePlace, BuildingIsDeterministic) {
 TEST(FeaturePlaceOptions, ShippedIniLoadsStrictly) {
   const auto ini = config::IniFile::Load((evermap::testing::SourceDir() / "ini/places_features.ini").string());
   const FeaturePlaceConfig c = FeaturePlaceConfig::FromIni(ini);
+  const auto frames_section = ini.OptionalSection("places_frames");
+  ASSERT_TRUE(frames_section.has_value());
+  const auto frames = config::LoadOptions<ImageFrameOptions>(*frames_section);
   EXPECT_NO_THROW(ini.ExpectAllConsumed());
   EXPECT_FALSE(c.Validate().has_value());
   // The shipped file states the code's defaults.
+  const ImageFrameOptions frame_defaults;
+  EXPECT_EQ(frames.image_label, frame_defaults.image_label);
+  EXPECT_EQ(frames.sensor, frame_defaults.sensor);
+  EXPECT_DOUBLE_EQ(frames.place_radius_m, frame_defaults.place_radius_m);
   const FeaturePlaceConfig d;
   EXPECT_EQ(c.model.max_order, d.model.max_order);
   EXPECT_EQ(c.model.max_features, d.model.max_features);
   EXPECT_DOUBLE_EQ(c.model.merge_angle_rad, d.model.merge_angle_rad);
   EXPECT_EQ(c.prediction.rule, d.prediction.rule);
   EXPECT_EQ(c.prediction.top_k, d.prediction.top_k);
+  EXPECT_DOUBLE_EQ(c.prediction.threshold, d.prediction.threshold);
   EXPECT_EQ(c.image_features.max_features, d.image_features.max_features);
 }
 

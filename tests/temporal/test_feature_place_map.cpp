@@ -19,8 +19,9 @@ using testing::SceneFeature;
 
 // Observes every place every 30 minutes for two weeks (each place a few
 // minutes after the previous one, as a patrol would).
-FeaturePlaceMap TrainMap(const std::vector<std::vector<SceneFeature>>& scenes, uint64_t seed) {
-  FeaturePlaceMap map;
+FeaturePlaceMap TrainMap(const std::vector<std::vector<SceneFeature>>& scenes, uint64_t seed,
+                         FeaturePlaceConfig config = {}) {
+  FeaturePlaceMap map(config);
   for (size_t i = 0; i < scenes.size(); ++i) map.AddPlace({"place" + std::to_string(i), {}});
   std::mt19937_64 rng(seed);
   for (double h = 0; h < 14 * 24; h += 0.5) {
@@ -79,7 +80,11 @@ TEST(FeaturePlaceMap, SpectralOrderBeatsStaticWhereTheStaticMapConfusesTwoPlaces
     f.presence = Presence::kOfficeHours;
     a.push_back(f);
   }
-  const FeaturePlaceMap map = TrainMap({b, a}, 6);
+  // The threshold rule: with top_k (the default, k = 500) every place offers
+  // its whole 42-feature set and the models could not make a difference.
+  FeaturePlaceConfig config;
+  config.prediction.rule = PredictionRule::kThreshold;
+  const FeaturePlaceMap map = TrainMap({b, a}, 6, config);
   std::mt19937_64 obs(9);
   std::vector<int> errors(5, 0);
   int office_queries_at_a = 0;

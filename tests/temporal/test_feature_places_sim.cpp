@@ -8,16 +8,11 @@
 // of a rawlog), frames assigned to places by odometry, ground truth only in
 // the evaluation. One ctest entry (the recording is the expensive part).
 //
-// What it shows, measured (shipped options: predicted set p(t) >= 0.5):
-// errors 337/297/277/284/262 of 384 for orders 0..4, nearly all "no place
-// verified a correspondence". A feature is re-verified in few of its place's
-// observations (lit only about half the day, near-duplicates in F_l defeat
-// the ratio test), so its mean visibility - the static model - stays below
-// 0.5 and the static map predicts almost nothing; the spectral models lift
-// the lit hours above 0.5. With the top_k rule the static map already
-// reaches the floor set by dark, featureless night images after 3 days
-// (about 11 % for every order); over a week top_k = 500 gives 15.3 % static
-// vs 11.5 % best (README, Table I). The assertions below are the issue's.
+// What it shows, measured (shipped options, rule top_k with k = 500): errors
+// 50/48/47/45/46 of 384 for orders 0..4, every one an image in which no place
+// verified a correspondence (dark night images). It has no short variant: at
+// 60-minute patrols orders 1 and 3 err once more than the static map (29 vs
+// 28 of 192), so the sanitizer pass runs it in full too.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,13 +33,16 @@
 namespace evermap::temporal {
 namespace {
 
+constexpr int kPeriodMin = 30;
+constexpr uint64_t kSlotsPerDay = 1440 / kPeriodMin;
+
 sim::SimulatorSource Patrol(const sim::World& world, const std::string& start, int days, uint64_t seed) {
   sim::RigOptions rig;
   rig.panorama.width = 32;  // the panorama is not used here
   rig.panorama.height = 8;
   sim::RecordOptions o;
   o.seed = seed;
-  o.patrol_period_min = 30;
+  o.patrol_period_min = kPeriodMin;
   o.threads = 2;
   sim::RecordRequest request;
   request.scenario = sim::Scenario::kPatrol;
@@ -72,13 +70,13 @@ TEST(FeaturePlacesSim, SpectralOrdersLocaliseTheNextDayAtLeastAsWellAsTheStaticM
         if (out.place >= 0 && places[static_cast<size_t>(out.place)].name == labels.current()) ++assigned_right;
       },
       labels.Visitor());
-  ASSERT_EQ(frames, 3u * 48 * 8);
+  ASSERT_EQ(frames, 3u * kSlotsPerDay * 8);
   EXPECT_EQ(assigned_right, frames);
   const FeaturePlaceFile file = builder.Finish();
   ASSERT_EQ(file.map.size(), 8u);
   EXPECT_EQ(file.images.size(), 8u);
   for (const FeaturePlace& p : file.map.places()) {
-    EXPECT_EQ(p.observation_count(), 3u * 48) << p.name();
+    EXPECT_EQ(p.observation_count(), 3u * kSlotsPerDay) << p.name();
     EXPECT_GT(p.feature_count(), 100u) << p.name();
     EXPECT_LE(p.feature_count(), static_cast<size_t>(file.map.config().model.max_features)) << p.name();
     std::printf("%s: %zu features, %zu KiB\n", p.name().c_str(), p.feature_count(), p.Memory().total() / 1024);
@@ -94,7 +92,7 @@ TEST(FeaturePlacesSim, SpectralOrdersLocaliseTheNextDayAtLeastAsWellAsTheStaticM
         if (t.correct()) return;
         (t.chosen == "none" ? chosen_none : wrong_place)++;
       });
-  ASSERT_EQ(report.frames, 48u * 8);
+  ASSERT_EQ(report.frames, kSlotsPerDay * 8);
   for (const eval::OrderErrors& e : report.per_order) {
     EXPECT_EQ(e.labelled, report.frames);
     std::printf("order %d: %llu/%llu = %.3f\n", e.order, static_cast<unsigned long long>(e.errors),

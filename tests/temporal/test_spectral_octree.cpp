@@ -161,5 +161,79 @@ TEST(PlaceMap, CellsAreNumberedInKeyOrderAndOrdersArePrefixes) {
   for (size_t i = 0; i < all.size(); ++i) ASSERT_NEAR(all[i], slow[i], 1e-5);
 }
 
+// The cells of two maps have the same keys, gains and components.
+void ExpectSameCells(const PlaceMap& a, const PlaceMap& b) {
+  ASSERT_EQ(a.CellKeys(), b.CellKeys());
+  for (size_t c = 0; c < a.cell_count(); ++c) {
+    ASSERT_EQ(a.cells().Gain(c), b.cells().Gain(c)) << "cell " << c;
+    const auto ca = a.cells().ComponentsOf(c), cb = b.cells().ComponentsOf(c);
+    ASSERT_EQ(ca.size(), cb.size()) << "cell " << c;
+    for (size_t i = 0; i < ca.size(); ++i) {
+      ASSERT_EQ(ca[i].candidate, cb[i].candidate);
+      ASSERT_EQ(ca[i].re, cb[i].re);
+      ASSERT_EQ(ca[i].im, cb[i].im);
+    }
+  }
+}
+
+TEST(PlaceMapBuilder, MemoryIsBoundedByTheCellsNotByTheObservations) {
+  // A static scene observed hourly: every sample goes into the streamed
+  // sums, none is kept, so 800 more observations cost only their times
+  // (8 bytes each, twice for the vector's growth) while keeping the samples
+  // (4 bytes each) would cost 800 x the cells of one scan.
+  PlaceMapBuilder b({"lab", {}}, Options(0.25));
+  const Cloud scan = SyntheticScan(Monday());  // midnight: no object
+  auto insert = [&](int from, int to) {
+    for (int h = from; h < to; ++h) b.Insert(Monday() + Ticks{h} * 3600 * kTicksPerSecond, {0, 0, 1}, scan);
+  };
+  insert(0, 200);
+  const size_t before = b.MemoryBytes();
+  const uint64_t samples_before = b.Finish().stats().samples;
+  insert(200, 1000);
+  const size_t after = b.MemoryBytes();
+  const uint64_t new_samples = b.Finish().stats().samples - samples_before;
+  EXPECT_LE(after - before, 800u * 8u * 2u + 1024u);
+  EXPECT_GT(new_samples * 4, 50 * (after - before));  // what keeping the samples would cost
+}
+
+TEST(PlaceMapBuilder, ObservationsOutOfOrderWithinTheWindowGiveTheSortedModel) {
+  // Three weeks of the weekday object, hourly, inserted in order and with
+  // every block of 48 observations reversed (each up to 47 frames late).
+  const int hours = 21 * 24;
+  auto stamp = [](int h) { return Monday() + Ticks{h} * 3600 * kTicksPerSecond; };
+  PlaceMapBuilder sorted({"lab", {}}, Options(0.25)), shuffled({"lab", {}}, Options(0.25));
+  for (int h = 0; h < hours; ++h) sorted.Insert(stamp(h), {0, 0, 1}, SyntheticScan(stamp(h)));
+  for (int block = 0; block < hours; block += 48) {
+    for (int h = std::min(block + 48, hours) - 1; h >= block; --h) {
+      shuffled.Insert(stamp(h), {0, 0, 1}, SyntheticScan(stamp(h)));
+    }
+  }
+  static_assert(PlaceMapBuilder::kReorderFrames >= 48);
+  const PlaceMap a = sorted.Finish(), b = shuffled.Finish();
+  EXPECT_GT(a.cells().dynamic_count(), 0u);
+  ExpectSameCells(a, b);
+  EXPECT_EQ(a.stats().samples, b.stats().samples);
+}
+
+TEST(PlaceMapBuilder, AnObservationLaterThanTheWindowIsRefusedAndChangesNothing) {
+  PlaceMapBuilder b({"lab", {}}, Options(0.25));
+  const Cloud scan = SyntheticScan(Monday());
+  const int n = static_cast<int>(PlaceMapBuilder::kReorderFrames) + 2;
+  for (int h = 1; h <= n; ++h) b.Insert(Monday() + Ticks{h} * 3600 * kTicksPerSecond, {0, 0, 1}, scan);
+  // Hours 1 and 2 have been fed to the models: hour 0 comes too late, hour 2
+  // (equal to the latest fed) is still fine.
+  const size_t cells = b.cell_count();
+  try {
+    b.Insert(Monday(), {0, 0, 1}, SyntheticScan(Monday() + 10 * 3600 * kTicksPerSecond));
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("place lab: an observation at 2026-11-02T00:00"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(b.cell_count(), cells);
+  EXPECT_EQ(b.Finish().stats().frames, static_cast<uint64_t>(n));
+  EXPECT_NO_THROW(b.Insert(Monday() + 2 * 3600 * kTicksPerSecond, {0, 0, 1}, scan));
+}
+
 }  // namespace
 }  // namespace evermap::temporal

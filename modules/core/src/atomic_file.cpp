@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "evermap/core/error.h"
+#include "evermap/core/input_file.h"
 #include "evermap/core/output_policy.h"
 
 namespace evermap {
@@ -264,11 +265,9 @@ void WriteFileAtomically(const std::string& path, std::string_view bytes) {
   writer.Commit();
 }
 
-std::vector<uint8_t> ReadFileBytes(const std::string& path, uint64_t max_bytes) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw IoError(ErrnoMessage("cannot open " + path, errno));
-  FdCloser closer(fd);
-  return ReadOpenFile(fd, path, max_bytes);
+std::vector<uint8_t> ReadFileBytes(const std::string& path, uint64_t max_bytes, std::string_view expected) {
+  const InputFile file = OpenInputFile(path, {.expected = expected, .streams_allowed = true});
+  return ReadOpenFile(file.fd(), path, max_bytes);
 }
 
 std::vector<uint8_t> ReadOpenFile(int fd, const std::string& path, uint64_t max_bytes) {

@@ -168,7 +168,7 @@ Container Container::Parse(std::vector<uint8_t> bytes, std::string source_name,
 
 Container Container::ReadFile(const std::string& path, FourCC expected_kind,
                               uint32_t max_supported_version, uint64_t max_bytes) {
-  return Parse(ReadFileBytes(path, max_bytes), path, expected_kind, max_supported_version);
+  return Parse(ReadFileBytes(path, max_bytes, "an evermap binary file"), path, expected_kind, max_supported_version);
 }
 
 void Container::Validate(FourCC expected_kind, uint32_t max_supported_version) {

@@ -5,15 +5,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <numbers>
 #include <set>
 #include <stdexcept>
 
 #include "evermap/core/error.h"
+#include "evermap/core/text.h"
+#include "evermap/core/text_lines.h"
 
 namespace evermap::config {
 
@@ -72,8 +70,13 @@ std::string CleanValue(std::string_view v) {
   return std::string(Trim(v));
 }
 
+// Section and key names come from the file: echoed cut (text.h ShownText).
 std::string SectionWhere(const std::string& source, const std::string& section) {
-  return section.empty() ? source : source + " [" + section + "]";
+  return section.empty() ? source : source + " [" + ShownText(section) + "]";
+}
+
+TextSource IniTextSource() {
+  return {"an INI file", "\"key = value\", \"[section]\" or a comment", "an INI configuration file"};
 }
 
 std::string JoinProblems(const std::vector<std::string>& problems) {
@@ -132,8 +135,8 @@ std::vector<SectionData> Scan(const std::string& source, std::string_view text) 
       }
       for (const SectionData& s : sections) {
         if (SameNoCase(s.name, name)) {
-          throw ConfigError(source + ": duplicate section [" + std::string(name) + "] (already [" +
-                            s.name + "]; MRPT would silently merge them)");
+          throw ConfigError(source + ": duplicate section [" + ShownText(name) + "] (already [" +
+                            ShownText(s.name) + "]; MRPT would silently merge them)");
         }
       }
       sections.push_back({std::string(name), {}, false, {}});
@@ -151,8 +154,8 @@ std::vector<SectionData> Scan(const std::string& source, std::string_view text) 
     if (sections.empty()) sections.push_back({"", {}, false, {}});  // keys before any header
     for (const Entry& e : sections.back().entries) {
       if (SameNoCase(e.key, key)) {
-        throw ConfigError(where() + " " + std::string(key) + ": duplicate key (already set as \"" +
-                          e.key + "\"; MRPT would silently keep the last value)");
+        throw ConfigError(where() + " " + ShownText(key) + ": duplicate key (already set as \"" +
+                          ShownText(e.key) + "\"; MRPT would silently keep the last value)");
       }
     }
     sections.back().entries.push_back({std::string(key), "", false});
@@ -166,14 +169,16 @@ std::vector<SectionData> Scan(const std::string& source, std::string_view text) 
 
 IniFile IniFile::Load(const std::string& path) {
   // CConfigFile would treat a missing file as an empty one, so read the text
-  // here and parse it from memory.
-  std::error_code ec;
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path, ec)) {
-    throw ConfigError(
-        ErrnoMessage("cannot read config file \"" + path + "\"", in ? EISDIR : errno));
+  // here (bounded, core/text_lines.h) and parse it from memory.
+  std::string text;
+  try {
+    text = ReadBoundedText(path, kIniTextLimits, IniTextSource());
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const Error& e) {
+    throw ConfigError(e.what());  // a config file that cannot be read is a configuration error
   }
-  return FromString(std::string(std::istreambuf_iterator<char>(in), {}), path);
+  return FromString(text, path);
 }
 
 IniFile IniFile::FromString(const std::string& text, const std::string& source_name) {
@@ -181,6 +186,12 @@ IniFile IniFile::FromString(const std::string& text, const std::string& source_n
   if (const size_t nul = text.find('\0'); nul != std::string::npos) {
     throw ConfigError(source_name + ": NUL byte at offset " + std::to_string(nul) +
                       " (not a text file?)");
+  }
+  // The same budget as a file (Load): a 10 MB line is not a configuration.
+  try {
+    ForEachTextLine(text, source_name, kIniTextLimits, IniTextSource(), [](std::string_view, size_t) {});
+  } catch (const Error& e) {
+    throw ConfigError(e.what());
   }
   auto data = std::make_shared<internal::IniData>();
   data->source = source_name;
@@ -244,7 +255,7 @@ void IniFile::ExpectAllConsumed() const {
   std::vector<std::string> problems;
   for (const SectionData& sec : data_->sections) {
     if (!sec.consumed && !sec.name.empty()) {
-      std::string p = data_->source + ": unknown section [" + sec.name + "]";
+      std::string p = data_->source + ": unknown section [" + ShownText(sec.name) + "]";
       if (auto near = SuggestName(sec.name, asked)) p += " (did you mean [" + *near + "]?)";
       problems.push_back(p);
       continue;
@@ -252,7 +263,7 @@ void IniFile::ExpectAllConsumed() const {
     const std::vector<std::string> asked_keys(sec.asked.begin(), sec.asked.end());
     for (const Entry& e : sec.entries) {
       if (e.consumed) continue;
-      std::string p = SectionWhere(data_->source, sec.name) + " " + e.key + " = " +
+      std::string p = SectionWhere(data_->source, sec.name) + " " + ShownText(e.key) + " = " +
                       QuoteValue(e.value) + ": " +
                       (sec.consumed ? "unknown key" : "key outside any [section]");
       if (auto near = SuggestName(e.key, asked_keys)) p += " (did you mean \"" + *near + "\"?)";
@@ -266,7 +277,7 @@ void IniFile::ExpectAllConsumed() const {
 
 const std::string& IniSection::name() const { return data_->sections[index_].name; }
 std::string IniSection::Where() const { return SectionWhere(data_->source, name()); }
-std::string IniSection::Where(const std::string& key) const { return Where() + " " + key; }
+std::string IniSection::Where(const std::string& key) const { return Where() + " " + ShownText(key); }
 
 std::vector<std::string> IniSection::Keys() const {
   std::vector<std::string> keys;

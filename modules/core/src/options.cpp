@@ -9,6 +9,7 @@
 
 #include "evermap/core/error.h"
 #include "evermap/core/ini.h"
+#include "evermap/core/text.h"
 
 namespace evermap::config {
 
@@ -19,10 +20,9 @@ std::string FormatNumber(double value) {
 }
 
 std::string QuoteValue(std::string_view text) {
-  constexpr size_t kMaxShown = 80;
   static constexpr char kHex[] = "0123456789abcdef";
   std::string out = "\"";
-  for (size_t i = 0; i < text.size() && i < kMaxShown; ++i) {
+  for (size_t i = 0; i < text.size() && i < kMaxShownBytes; ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
     if (c == '"' || c == '\\') {
       out += '\\';
@@ -33,8 +33,7 @@ std::string QuoteValue(std::string_view text) {
       out += static_cast<char>(c);
     }
   }
-  if (text.size() > kMaxShown) out += "...";
-  return out + "\"";
+  return out + "\"" + CutSuffix(text.size());
 }
 
 namespace {

@@ -23,6 +23,14 @@ std::string Printable(std::string_view text) {
   return out;
 }
 
+std::string CutSuffix(size_t size) {
+  return size > kMaxShownBytes ? "\u2026 (" + std::to_string(size) + " bytes)" : std::string();
+}
+
+std::string ShownText(std::string_view text) {
+  return Printable(text.substr(0, kMaxShownBytes)) + CutSuffix(text.size());
+}
+
 std::string FormatFixed(double value, int decimals) {
   // 309 integer digits at most for a finite double, a sign, a point, 17 decimals.
   std::array<char, 340> buf;

@@ -6,12 +6,13 @@
 #include <cstdio>
 
 #include "evermap/core/error.h"
+#include "evermap/core/text.h"
 
 namespace evermap {
 namespace {
 
 [[noreturn]] void BadTime(std::string_view text, std::string_view why) {
-  throw UsageError("invalid time \"" + std::string(text) + "\": " + std::string(why) +
+  throw UsageError("invalid time \"" + ShownText(text) + "\": " + std::string(why) +
                    " (expected UTC like 2026-11-02T08:00[:SS[.fff]][Z])");
 }
 

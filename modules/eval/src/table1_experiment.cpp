@@ -25,6 +25,13 @@ double Seconds(Clock::time_point since) { return std::chrono::duration<double>(C
 sim::SimulatorSource Patrol(const sim::World& world, const sim::RigOptions& rig, sim::RecordOptions record,
                             const Table1Options& o, Ticks start, int days, uint64_t seed,
                             std::function<void(double)> progress) {
+  // Table I reads the RGB-D camera only. The patrol rig's panorama (for the
+  // episodic pipelines; 1024 x 320 by default, four times the RGB-D camera's
+  // rays) is rendered at a token size; it draws no random numbers, so the
+  // other sensors' observations are the same either way.
+  sim::RigOptions patrol_rig = rig;
+  patrol_rig.panorama.width = 32;
+  patrol_rig.panorama.height = 8;
   record.seed = seed;
   record.patrol_period_min = o.patrol_period_min;
   record.threads = o.threads;
@@ -32,7 +39,7 @@ sim::SimulatorSource Patrol(const sim::World& world, const sim::RigOptions& rig,
   request.scenario = sim::Scenario::kPatrol;
   request.start = start;
   request.days = days;
-  return sim::SimulatorSource(world, rig, record, request, std::move(progress));
+  return sim::SimulatorSource(world, patrol_rig, record, request, std::move(progress));
 }
 
 HorizonResult EmptyResult(const Table1Options& o, size_t places) {
@@ -139,6 +146,7 @@ Table1Result RunTable1Experiment(const sim::World& world, const sim::RigOptions&
     for (size_t m = 0; m < 2; ++m) result.results[m][h] = EmptyResult(options, defs.size());
     auto confusion = [&](size_t modality) {
       return [&, modality](const LocalisationTrial& trial) {
+        result.results[modality][h].trials.push_back(trial);
         const int truth = IndexOf(result.places, trial.truth);
         if (truth < 0) return;
         const int chosen = IndexOf(result.places, trial.chosen);

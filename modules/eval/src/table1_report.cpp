@@ -123,6 +123,8 @@ std::string Markdown(const Table1Result& r, const Table1ReportContext& c) {
          << HorizonName(r, h) << ", one panel per order (rows: true place, columns: chosen)\n";
     }
   }
+  md << "- `trials_<images|occupancy>_<next_day|far_day>.csv`: every trial, the columns of `temporal localise "
+        "--csv` (stamp, order, truth, chosen, correct, the distance per place)\n";
   md << "\n## Notes\n\n- Image features: upright ORB on the RGB image (the paper's CenSurE/BRIEF are not in Debian's "
         "OpenCV), matched to each place's predicted set and verified by epipolar geometry; the place with most "
         "verified correspondences wins.\n- Occupancy: the spectral octree of each place, the frame aligned by ICP, "
@@ -267,6 +269,14 @@ void WriteTable1Report(const Table1Result& r, const Table1ReportContext& c, cons
       exporting::WriteConfusionPng(
           (dir / ("confusion_" + std::string(kModalityKeys[m]) + "_" + kHorizonKeys[h] + ".png")).string(), r.places,
           panels);
+    }
+  }
+  for (size_t m = 0; m < 2; ++m) {
+    for (size_t h = 0; h < 2; ++h) {
+      std::string csv = LocalisationCsvHeader(r.places);
+      for (const LocalisationTrial& t : r.results[m][h].trials) csv += LocalisationCsvRow(t);
+      WriteFileAtomically((dir / ("trials_" + std::string(kModalityKeys[m]) + "_" + kHorizonKeys[h] + ".csv")).string(),
+                          csv);
     }
   }
   WritePlot(r, (dir / "error_vs_order.png").string());

@@ -23,6 +23,17 @@ json PerStage(const memory::FeatureMemory& memory, memory::Store store, int stag
   return counts;
 }
 
+json FoldedJson(const map::FoldedDays& f) {
+  return {{"days", f.days},
+          {"first_day", f.first_day},
+          {"last_day", f.last_day},
+          {"static_matches", f.static_matches},
+          {"adaptive_matches", f.adaptive_matches},
+          {"added", f.added},
+          {"promoted", f.promoted},
+          {"forgotten", f.forgotten}};
+}
+
 json NodeJson(const map::MapNode& node, const evermap::Pose2D& pose, const memory::MemoryOptions& options) {
   const memory::FeatureMemory& memory = node.adaptive.memory();
   json days = json::array();
@@ -46,7 +57,8 @@ json NodeJson(const map::MapNode& node, const evermap::Pose2D& pose, const memor
           {"stm", memory.Count(memory::Store::kShortTerm)},
           {"ltm_per_stage", PerStage(memory, memory::Store::kLongTerm, options.ltm_stages)},
           {"stm_per_stage", PerStage(memory, memory::Store::kShortTerm, options.stm_stages)},
-          {"days", days}};
+          {"days", days},
+          {"folded_days", FoldedJson(node.folded)}};
 }
 
 }  // namespace

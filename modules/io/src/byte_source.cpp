@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "evermap/core/error.h"
+#include "evermap/core/input_file.h"
 
 namespace evermap::io {
 namespace {
@@ -11,8 +12,13 @@ constexpr size_t kChunk = 1 << 18;
 }
 
 ByteSource::ByteSource(const std::string& path) : path_(path), in_(kChunk), out_(kChunk) {
-  file_ = std::fopen(path.c_str(), "rb");
+  // A rawlog is read more than once (scanned, then decoded): only a regular
+  // file will do; a directory, a FIFO or a device is named as such here
+  // rather than failing later inside the decoder process.
+  InputFile input = OpenInputFile(path, {.expected = "a rawlog file", .streams_allowed = false});
+  file_ = ::fdopen(input.fd(), "rb");
   if (file_ == nullptr) throw IoError(ErrnoMessage("cannot open rawlog " + path, errno));
+  input.Release();  // owned by file_ now
   if (std::fseek(file_, 0, SEEK_END) == 0) {
     const long size = std::ftell(file_);
     file_size_ = size > 0 ? static_cast<uint64_t>(size) : 0;

@@ -62,7 +62,7 @@ std::vector<std::optional<memory::FeatureId>> MatchStored(const AdaptiveView& ad
   return out;
 }
 
-// One day's update on `map` (step 2-6).
+// One day's update on `map` (step 2-7).
 DayUpdate UpdateDay(HybridMap& map, int64_t day, std::span<const Keyframe> keyframes,
                     const std::vector<size_t>& rows, const PipelineOptions& o) {
   DayUpdate d;
@@ -136,10 +136,22 @@ DayUpdate UpdateDay(HybridMap& map, int64_t day, std::span<const Keyframe> keyfr
   }
   map.applied_days.insert(std::lower_bound(map.applied_days.begin(), map.applied_days.end(), day),
                           day);
+  FoldDayRecords(map, static_cast<size_t>(o.update.history_days));
   return d;
 }
 
 }  // namespace
+
+void FoldDayRecords(HybridMap& map, size_t keep) {
+  for (auto& [id, node] : map.nodes) {
+    size_t fold = node.days.size() > keep ? node.days.size() - keep : 0;
+    while (node.folded.days > 0 && fold < node.days.size() && node.days[fold].day <= node.folded.last_day) ++fold;
+    if (fold == 0) continue;
+    const auto end = node.days.begin() + static_cast<std::ptrdiff_t>(fold);
+    for (auto it = node.days.begin(); it != end; ++it) node.folded.Fold(*it);
+    node.days.erase(node.days.begin(), end);
+  }
+}
 
 int64_t DayNumber(Ticks t, double day_boundary_h) {
   const Ticks boundary =

@@ -11,12 +11,19 @@
 
 #include "evermap/core/atomic_file.h"
 #include "evermap/core/error.h"
+#include "evermap/core/text.h"
+#include "evermap/core/text_lines.h"
 
 namespace evermap::map {
 namespace {
 
-// .graph files are text; anything much larger than a huge map is not one.
-constexpr uint64_t kMaxGraphFileBytes = uint64_t{1} << 30;
+// .graph files are text (core/text_lines.h budget); anything much larger
+// than a huge map is not one, and no vertex or edge line needs 4096 bytes.
+constexpr TextLimits kGraphTextLimits{uint64_t{1} << 30, 4096};
+
+TextSource GraphTextSource() {
+  return {"a .graph file", "a VERTEX2/VERTEX_SE2, EDGE2/EDGE_SE2 or FIX line", "a .graph text file"};
+}
 
 std::string EdgeName(size_t i, const GraphEdge& e) {
   return "edge " + std::to_string(i) + " (" + std::to_string(e.from) + " -> " +
@@ -29,14 +36,12 @@ std::string EdgeName(size_t i, const GraphEdge& e) {
 // Returns whether a FIX line is present.
 bool CheckLines(const std::string& text, const std::string& source_name) {
   bool has_fix = false;
-  std::istringstream in(text);
-  std::string line;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
+  ForEachTextLine(text, source_name, kGraphTextLimits, GraphTextSource(), [&](std::string_view line_view,
+                                                                               size_t line_number) {
+    const std::string line(line_view);
     const size_t start = line.find_first_not_of(" \t\r");
-    if (start == std::string::npos) continue;
-    if (line[start] == '#' || line[start] == '%' || line.compare(start, 2, "//") == 0) continue;
+    if (start == std::string::npos) return;
+    if (line[start] == '#' || line[start] == '%' || line.compare(start, 2, "//") == 0) return;
     std::istringstream fields(line);
     std::string key;
     fields >> key;
@@ -50,7 +55,7 @@ bool CheckLines(const std::string& text, const std::string& source_name) {
       has_fix = true;
     } else {
       throw DataError(source_name + ": line " + std::to_string(line_number) + ": unexpected entry '" +
-                      key + "' (expected VERTEX2/VERTEX_SE2, EDGE2/EDGE_SE2 or FIX)");
+                      ShownText(key) + "' (expected VERTEX2/VERTEX_SE2, EDGE2/EDGE_SE2 or FIX)");
     }
     size_t count = 1;
     for (std::string field; fields >> field;) ++count;
@@ -58,7 +63,7 @@ bool CheckLines(const std::string& text, const std::string& source_name) {
       throw DataError(source_name + ": line " + std::to_string(line_number) + ": " + key + " needs " +
                       std::to_string(expected) + " fields, found " + std::to_string(count));
     }
-  }
+  });
   return has_fix;
 }
 
@@ -147,6 +152,12 @@ PoseGraph ParseGraphText(const std::string& text, const std::string& source_name
       throw DataError(source_name + ": FIX id " + std::to_string(network.root) + " does not fit 32 bits");
     }
     graph.root = static_cast<NodeId>(network.root);
+    // CheckPoseGraph only asks this of a graph with nodes; a FIX of a graph
+    // without any would not survive FormatGraphText (MRPT writes FIX only
+    // for an existing node), so the root would change on a round trip.
+    if (!graph.poses.contains(graph.root)) {
+      throw DataError(source_name + ": FIX " + std::to_string(graph.root) + " is not a node");
+    }
   } else {
     graph.root = graph.poses.empty() ? 0 : graph.poses.begin()->first;
   }
@@ -170,8 +181,7 @@ PoseGraph ParseGraphText(const std::string& text, const std::string& source_name
 }
 
 PoseGraph ReadGraphFile(const std::string& path) {
-  const std::vector<uint8_t> bytes = ReadFileBytes(path, kMaxGraphFileBytes);
-  return ParseGraphText(std::string(bytes.begin(), bytes.end()), path);
+  return ParseGraphText(ReadBoundedText(path, kGraphTextLimits, GraphTextSource()), path);
 }
 
 }  // namespace evermap::map

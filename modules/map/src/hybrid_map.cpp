@@ -4,6 +4,17 @@
 
 namespace evermap::map {
 
+void FoldedDays::Fold(const DayRecord& r) {
+  first_day = days == 0 ? r.day : std::min(first_day, r.day);
+  last_day = days == 0 ? r.day : std::max(last_day, r.day);
+  ++days;
+  static_matches += r.static_matches;
+  adaptive_matches += r.adaptive_matches;
+  added += r.added;
+  promoted += r.promoted;
+  forgotten += r.forgotten;
+}
+
 std::optional<std::string> HybridMap::Validate() const {
   if (nodes.size() != graph.poses.size()) {
     return "the node table has " + std::to_string(nodes.size()) + " nodes, the pose graph " +
@@ -14,6 +25,10 @@ std::optional<std::string> HybridMap::Validate() const {
     if (!graph.poses.contains(id)) return "node " + std::to_string(id) + " has no pose in the graph";
     if (node.adaptive.memory().options() != memory_options) {
       return "node " + std::to_string(id) + " uses other memory stages than the map";
+    }
+    const FoldedDays& f = node.folded;
+    if (f.days > 0 && (f.first_day > f.last_day || (!node.days.empty() && f.last_day >= node.days.front().day))) {
+      return "node " + std::to_string(id) + ": folded days do not precede the day records";
     }
     for (size_t d = 1; d < node.days.size(); ++d) {
       if (node.days[d - 1].day >= node.days[d].day) {

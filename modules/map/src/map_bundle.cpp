@@ -172,9 +172,14 @@ class OpenedBundle {
 
   const fs::path& dir() const { return dir_; }
   // The open file; IoError "cannot open <dir>/<name>: <reason>" if it could
-  // not be opened (reported when it is read, in the order of the checks).
+  // not be opened (reported when it is read, in the order of the checks),
+  // "<dir>: has no manifest.json, expected a map bundle directory (*.evmap)"
+  // for a directory that is not a bundle.
   int fd(const std::string& name) const {
     const size_t i = Index(name);
+    if (fds_[i] < 0 && name == kManifestName && errors_[i] == ENOENT) {
+      throw IoError(dir_.string() + ": has no " + kManifestName + ", expected a map bundle directory (*.evmap)");
+    }
     if (fds_[i] < 0) throw IoError(ErrnoMessage("cannot open " + (dir_ / name).string(), errors_[i]));
     return fds_[i];
   }
@@ -380,7 +385,11 @@ void SaveBundle(const HybridMap& map, const std::string& bundle_dir, const Bundl
     WriteInto(tmp, {kGraphFileName, std::vector<uint8_t>(graph_text.begin(), graph_text.end())}, manifest);
     Step(4);
     if (replacing) KeepUnknownFiles(bundle, tmp);
-    WriteFileAtomically((tmp / kManifestName).string(), internal::FormatManifest(manifest));
+    const std::string manifest_text = internal::FormatManifest(manifest);
+    // What is written must pass its own reader (a bad creator text, say,
+    // stops the save here instead of making an unreadable bundle).
+    internal::ParseManifest(manifest_text, (fs::path(bundle_dir) / kManifestName).string());
+    WriteFileAtomically((tmp / kManifestName).string(), manifest_text);
     FsyncDirectory(tmp);
     Step(5);
 

@@ -59,6 +59,7 @@ const OptionTable<UpdateOptions>& UpdateTable() {
       Integer("min_matches", &O::min_matches, Range::Closed(1, 100000)),
       Angle("match_inlier_threshold_deg", &O::match_inlier_threshold_rad, Range::OpenClosed(0, 45)),
       Integer("views_per_node", &O::views_per_node, Range::Closed(1, 1000)),
+      Integer("history_days", &O::history_days, Range::Closed(1, 100000)),
   };
   return table;
 }

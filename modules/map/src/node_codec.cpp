@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "evermap/core/error.h"
+#include "evermap/map/day_runs.h"
 #include "evermap/memory/feature_memory.h"
 #include "evermap/vision/spherical_view.h"
 
@@ -67,6 +68,78 @@ DayRecord DecodeDay(ByteReader& in) {
   return d;
 }
 
+// Folded days (NODE v2): VarU64 count; when > 0, VarI64 first day, VarU64
+// last - first, VarU64 sums of static / adaptive matches, added, promoted,
+// forgotten.
+void EncodeFolded(const FoldedDays& f, ByteWriter& out) {
+  out.VarU64(f.days);
+  if (f.days == 0) return;
+  out.VarI64(f.first_day);
+  out.VarU64(static_cast<uint64_t>(f.last_day) - static_cast<uint64_t>(f.first_day));
+  for (uint64_t v : {f.static_matches, f.adaptive_matches, f.added, f.promoted, f.forgotten}) out.VarU64(v);
+}
+
+FoldedDays DecodeFolded(ByteReader& in, const std::vector<DayRecord>& kept) {
+  FoldedDays f;
+  const size_t at = in.offset();
+  f.days = in.VarU64();
+  if (f.days == 0) return f;
+  f.first_day = in.VarI64();
+  const uint64_t span = in.VarU64();
+  if (span > static_cast<uint64_t>(std::numeric_limits<int64_t>::max() - std::max<int64_t>(f.first_day, 0)) ||
+      f.days - 1 > span) {
+    in.FailAt(at, std::to_string(f.days) + " folded day records cannot span " + std::to_string(span) + " days");
+  }
+  f.last_day = f.first_day + static_cast<int64_t>(span);
+  if (!kept.empty() && f.last_day >= kept.front().day) {
+    in.FailAt(at, "folded days end on day " + std::to_string(f.last_day) + ", not before the first day record " +
+                      std::to_string(kept.front().day));
+  }
+  for (uint64_t* v : {&f.static_matches, &f.adaptive_matches, &f.added, &f.promoted, &f.forgotten}) *v = in.VarU64();
+  return f;
+}
+
+// DAYS v1: VarU64 count + VarI64 days, strictly ascending.
+std::vector<int64_t> ReadDayList(ByteReader& in) {
+  const uint64_t n = in.ReadCount(1, "applied days");
+  std::vector<int64_t> days;
+  days.reserve(n);
+  for (uint64_t i = 0; i < n; ++i) {
+    const size_t at = in.offset();
+    days.push_back(in.VarI64());
+    if (i > 0 && days[i - 1] >= days[i]) in.FailAt(at, "applied days are not strictly ascending");
+  }
+  return days;
+}
+
+// DAYS v2: runs ascending with at least one day between them, at most
+// kMaxAppliedDays days in all (a run's length is read from disk).
+std::vector<int64_t> ReadDayRuns(ByteReader& in) {
+  const uint64_t n = in.ReadCount(2, "applied day runs");
+  std::vector<DayRun> runs;
+  runs.reserve(n);
+  uint64_t total = 0;
+  for (uint64_t i = 0; i < n; ++i) {
+    const size_t at = in.offset();
+    DayRun r;
+    r.first = in.VarI64();
+    const uint64_t span = in.VarU64();
+    if (span >= kMaxAppliedDays || total + span + 1 > kMaxAppliedDays) {
+      in.FailAt(at, "more than " + std::to_string(kMaxAppliedDays) + " applied days");
+    }
+    if (r.first > std::numeric_limits<int64_t>::max() - static_cast<int64_t>(span)) {
+      in.FailAt(at, "applied day run overflows");
+    }
+    r.last = r.first + static_cast<int64_t>(span);
+    if (!runs.empty() && (r.first <= runs.back().last || r.first - 1 == runs.back().last)) {
+      in.FailAt(at, "applied day runs are not ascending with gaps between them");
+    }
+    total += span + 1;
+    runs.push_back(r);
+  }
+  return FromDayRuns(runs);
+}
+
 }  // namespace
 
 void EncodeNode(const MapNode& node, ByteWriter& out) {
@@ -85,9 +158,10 @@ void EncodeNode(const MapNode& node, ByteWriter& out) {
   out.VarU64(a.next_id());
   out.VarU64(node.days.size());
   for (const DayRecord& d : node.days) EncodeDay(d, out);
+  EncodeFolded(node.folded, out);
 }
 
-MapNode DecodeNode(ByteReader& in) {
+MapNode DecodeNode(ByteReader& in, uint32_t version) {
   MapNode node;
   node.id = ReadNodeId(in, "node id");
   node.created = in.I64();
@@ -116,6 +190,7 @@ MapNode DecodeNode(ByteReader& in) {
   const uint64_t day_count = in.ReadCount(24, "day records");
   node.days.reserve(day_count);
   for (uint64_t i = 0; i < day_count; ++i) node.days.push_back(DecodeDay(in));
+  if (version >= 2) node.folded = DecodeFolded(in, node.days);
   return node;
 }
 
@@ -184,7 +259,7 @@ void DecodeNodes(const Container& container, HybridMap& map) {
   ParallelRanges(chunks.size(), [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       ByteReader in = container.Reader(chunks[i]);
-      decoded[i] = DecodeNode(in);
+      decoded[i] = DecodeNode(in, container.version());
       in.ExpectEnd();
     }
   });
@@ -205,9 +280,14 @@ ContainerWriter EncodeMapInfo(const HybridMap& map) {
     writer.Add("MOPT", std::move(out));
   }
   {
+    // v2: VarU64 run count, per run VarI64 first day, VarU64 last - first.
     ByteWriter out;
-    out.VarU64(map.applied_days.size());
-    for (int64_t day : map.applied_days) out.VarI64(day);
+    const std::vector<DayRun> runs = ToDayRuns(map.applied_days);
+    out.VarU64(runs.size());
+    for (const DayRun& r : runs) {
+      out.VarI64(r.first);
+      out.VarU64(static_cast<uint64_t>(r.last) - static_cast<uint64_t>(r.first));
+    }
     writer.Add("DAYS", std::move(out));
   }
   {
@@ -259,9 +339,7 @@ void DecodeMapInfo(const Container& container, HybridMap& map) {
   }
   {
     ByteReader in = container.Reader("DAYS");
-    const uint64_t n = in.ReadCount(1, "applied days");
-    map.applied_days.reserve(n);
-    for (uint64_t i = 0; i < n; ++i) map.applied_days.push_back(in.VarI64());
+    map.applied_days = container.version() >= 2 ? ReadDayRuns(in) : ReadDayList(in);
     in.ExpectEnd();
   }
   {

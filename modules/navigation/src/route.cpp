@@ -12,7 +12,7 @@ namespace evermap::navigation {
 namespace {
 
 [[noreturn]] void Bad(std::string_view text, const std::string& why) {
-  throw UsageError("--route \"" + Printable(text) + "\": " + why +
+  throw UsageError("--route \"" + ShownText(text) + "\": " + why +
                    " (expected e.g. 0..9, 3,4,5, 0..4,7 or loop)");
 }
 
@@ -20,7 +20,7 @@ map::NodeId ParseId(std::string_view route, std::string_view item, const map::Hy
   map::NodeId id = 0;
   const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), id);
   if (item.empty() || ec != std::errc() || end != item.data() + item.size()) {
-    Bad(route, "\"" + Printable(item) + "\" is not a node id");
+    Bad(route, "\"" + ShownText(item) + "\" is not a node id");
   }
   if (!map.nodes.contains(id)) {
     Bad(route, "node " + std::to_string(id) + " is not in the map (nodes " +

@@ -5,6 +5,7 @@
 // batches and written in time order.
 #include <cmath>
 #include <exception>
+#include <future>
 #include <mutex>
 #include <numbers>
 #include <random>
@@ -86,10 +87,12 @@ void RecordPatrol(const World& world, const RigOptions& rig, const RecordOptions
     }
   }
 
+  // Batch k + 1 is rendered on `threads` worker threads while this thread
+  // hands batch k to the sink, so a consumer that does real work (feature
+  // extraction, ICP) overlaps the rendering instead of alternating with it.
   const size_t threads = static_cast<size_t>(options.threads);
   const size_t batch = 16 * threads;
-  std::vector<VisitRecord> records(batch);
-  for (size_t begin = 0; begin < visits.size(); begin += batch) {
+  auto render_batch = [&](size_t begin, std::vector<VisitRecord>& out) {
     const size_t end = std::min(visits.size(), begin + batch);
     std::mutex error_mutex;
     std::exception_ptr error;
@@ -97,21 +100,28 @@ void RecordPatrol(const World& world, const RigOptions& rig, const RecordOptions
       try {
         for (size_t i = begin + worker; i < end; i += threads) {
           const Place& previous = world.places()[(visits[i].place + places - 1) % places];
-          records[i - begin] = RenderVisit(world, rig, options, visits[i], previous);
+          out[i - begin] = RenderVisit(world, rig, options, visits[i], previous);
         }
       } catch (...) {
         const std::lock_guard lock(error_mutex);
         if (!error) error = std::current_exception();
       }
     };
-    std::vector<std::jthread> pool;
-    for (size_t w = 1; w < threads; ++w) pool.emplace_back(work, w);
-    work(0);
-    pool.clear();  // joins
+    {
+      std::vector<std::jthread> pool;
+      for (size_t w = 0; w < threads; ++w) pool.emplace_back(work, w);
+    }  // joins
     if (error) std::rethrow_exception(error);
+  };
+  std::vector<VisitRecord> current(batch), ahead(batch);
+  if (!visits.empty()) render_batch(0, current);
+  for (size_t begin = 0; begin < visits.size(); begin += batch) {
+    const size_t end = std::min(visits.size(), begin + batch);
+    std::future<void> next;
+    if (end < visits.size()) next = std::async(std::launch::async, [&, end] { render_batch(end, ahead); });
     for (size_t i = begin; i < end; ++i) {
       const Visit& v = visits[i];
-      VisitRecord& r = records[i - begin];
+      VisitRecord& r = current[i - begin];
       sink.Add(*MakeGroundTruth(r.pose, v.time));
       sink.Add(*MakePlaceLabel(world.places()[v.place].name, v.time));
       sink.Add(*MakeOdometry(r.odometry, 0.0, 0.0, v.time, rig.odometry.label));
@@ -121,6 +131,8 @@ void RecordPatrol(const World& world, const RigOptions& rig, const RecordOptions
       r = VisitRecord{};
       ++summary.runs;
     }
+    if (next.valid()) next.get();  // rethrows a rendering error
+    std::swap(current, ahead);
     if (progress) progress(static_cast<double>(end) / visits.size());
   }
 }

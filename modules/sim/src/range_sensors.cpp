@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
+
+#include "evermap/core/error.h"
+#include "evermap/core/options.h"
 
 namespace evermap::sim {
 namespace {
@@ -16,6 +20,12 @@ constexpr double kFloorEchoHeight_m = 0.01;
 Eigen::Vector3d ToWorld(const Pose2& pose, const Eigen::Vector3d& body) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   return {pose.x() + c * body.x() - s * body.y(), pose.y() + s * body.x() + c * body.y(), body.z()};
+}
+
+// A finite yaw and a position in the renderer's region (renderer.h).
+void CheckRobotPose(const Renderer& renderer, const Pose2& pose, const std::string& what) {
+  if (!std::isfinite(pose.z())) throw DataError(what + ": yaw " + config::FormatNumber(pose.z()) + " is not finite");
+  renderer.CheckPosition({pose.x(), pose.y(), 0.0}, what);
 }
 
 }  // namespace
@@ -39,6 +49,7 @@ std::vector<SonarMount> SonarRing(const SonarOptions& options) {
 
 std::vector<double> SenseSonar(const Renderer& renderer, const Pose2& pose, const SonarOptions& options,
                                std::mt19937_64& rng) {
+  CheckRobotPose(renderer, pose, "sonar: robot pose");
   const std::vector<SonarMount> ring = SonarRing(options);
   const int n = options.cone_rays;
   std::vector<Ray> rays;
@@ -80,6 +91,7 @@ std::vector<double> SenseSonar(const Renderer& renderer, const Pose2& pose, cons
 
 std::vector<double> SenseLaser(const Renderer& renderer, const Pose2& pose, const LaserOptions& options,
                                std::mt19937_64& rng) {
+  CheckRobotPose(renderer, pose, "laser: robot pose");
   const Eigen::Vector3d origin = ToWorld(pose, {options.mount_x_m, 0.0, options.mount_height_m});
   std::vector<Ray> rays(options.rays);
   for (int i = 0; i < options.rays; ++i) {

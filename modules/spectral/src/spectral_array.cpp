@@ -5,6 +5,7 @@
 #include <emmintrin.h>
 #endif
 #include <cmath>
+#include <numeric>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -286,6 +287,39 @@ SpectralArray SpectralArray::Deserialize(ByteReader& r) {
   return a;
 }
 
+SpectralArray SpectralArray::Renumbered(std::span<const uint32_t> new_index) const {
+  const size_t n = size();
+  if (new_index.size() != n) {
+    throw DataError("spectral array: renumbering of " + std::to_string(new_index.size()) +
+                    " states for an array of " + std::to_string(n));
+  }
+  std::vector<uint8_t> seen(n, 0);
+  for (uint32_t i : new_index) {
+    if (i >= n || seen[i]) throw DataError("spectral array: renumbering is not a permutation");
+    seen[i] = 1;
+  }
+  SpectralArray out;
+  out.t0_s_ = t0_s_;
+  out.options_ = options_;
+  out.candidates_ = candidates_;
+  out.gain_q_.resize(n);
+  for (size_t s = 0; s < n; ++s) out.gain_q_[new_index[s]] = gain_q_[s];
+  std::vector<uint32_t> order(dyn_state_.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return new_index[dyn_state_[a]] < new_index[dyn_state_[b]];
+  });
+  out.dyn_state_.reserve(dyn_state_.size());
+  out.dyn_offset_.reserve(dyn_offset_.size());
+  out.comp_.reserve(comp_.size());
+  for (uint32_t j : order) {
+    out.dyn_state_.push_back(new_index[dyn_state_[j]]);
+    out.comp_.insert(out.comp_.end(), comp_.begin() + dyn_offset_[j], comp_.begin() + dyn_offset_[j + 1]);
+    out.dyn_offset_.push_back(static_cast<uint32_t>(out.comp_.size()));
+  }
+  return out;
+}
+
 // --------------------------------------------------------- SpectralArrayBuilder
 
 SpectralArrayBuilder::SpectralArrayBuilder(size_t num_states, NonUniformOptions options,
@@ -293,15 +327,20 @@ SpectralArrayBuilder::SpectralArrayBuilder(size_t num_states, NonUniformOptions 
     : options_(std::move(options)), t0_s_(t0_s) {
   config::ThrowIfInvalid(options_, "spectral array options");
   if (t0_s && !std::isfinite(*t0_s)) throw ConfigError("spectral array: t0 must be finite");
-  if (num_states > 0xFFFFFFFEull) throw ConfigError("spectral array: too many states");
   candidates_ = CandidateSet(options_);
-  first_value_.assign(num_states, 0.0);
-  count_.assign(num_states, 0);
-  first_epoch_.assign(num_states, kNone);
-  run_start_.assign(num_states, kNone);
-  last_epoch_.assign(num_states, kNone);
-  run_head_.assign(num_states, kNone);
-  dyn_.assign(num_states, kNone);
+  AddStates(num_states);
+}
+
+void SpectralArrayBuilder::AddStates(size_t count) {
+  const size_t n = size() + count;
+  if (n < count || n > 0xFFFFFFFEull) throw ConfigError("spectral array: too many states");
+  first_value_.resize(n, 0.0);
+  count_.resize(n, 0);
+  first_epoch_.resize(n, kNone);
+  run_start_.resize(n, kNone);
+  last_epoch_.resize(n, kNone);
+  run_head_.resize(n, kNone);
+  dyn_.resize(n, kNone);
 }
 
 void SpectralArrayBuilder::EnterEpoch(double t_s) {

@@ -1,20 +1,15 @@
 #include "evermap/spectral/timeline.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <utility>
 #include <vector>
 
 #include "evermap/core/error.h"
 #include "evermap/core/text.h"
+#include "evermap/core/text_lines.h"
 
 namespace evermap::spectral {
 namespace {
@@ -42,8 +37,7 @@ bool ParseNumber(std::string_view token, double& out) {
 
 [[noreturn]] void BadLine(const std::string& source, size_t line, std::string_view text,
                           const std::string& expected) {
-  std::string shown(text.substr(0, 80));
-  throw DataError(source + ":" + std::to_string(line) + ": \"" + Printable(shown) +
+  throw DataError(source + ":" + std::to_string(line) + ": \"" + ShownText(text) +
                   "\": expected " + expected);
 }
 
@@ -133,10 +127,8 @@ class TimelineParser {
     return std::move(tl_);
   }
 
-  [[noreturn]] void LineTooLong(size_t line_no) const {
-    throw DataError(source_ + ":" + std::to_string(line_no) + ": a line longer than " +
-                    std::to_string(limits_.max_line_bytes) + " bytes; expected " + expected_);
-  }
+  // What the bounded line reader (core/text_lines.h) reports in its messages.
+  TextSource Source() const { return {"a timeline", expected_, ""}; }
 
  private:
   std::string source_;
@@ -152,69 +144,35 @@ class TimelineParser {
 Timeline ParseTimeline(std::string_view text, const std::string& source, const TimelineFormat& format,
                        const TimelineLimits& limits) {
   TimelineParser parser(source, format, limits);
-  if (text.size() > limits.max_bytes) {
-    throw DataError(source + ": " + std::to_string(text.size()) + " bytes, more than the " +
-                    std::to_string(limits.max_bytes) + " a timeline may hold");
-  }
-  size_t line_no = 0;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    ++line_no;
-    if (end - pos > limits.max_line_bytes) parser.LineTooLong(line_no);
-    parser.Add(text.substr(pos, end - pos), line_no);
-    pos = end + 1;
-  }
+  ForEachTextLine(text, source, limits, parser.Source(),
+                  [&](std::string_view line, size_t line_no) { parser.Add(line, line_no); });
   return parser.Finish();
 }
 
 Timeline ReadTimeline(const std::string& path, const TimelineFormat& format, const TimelineLimits& limits) {
   TimelineParser parser(path, format, limits);  // option errors before opening anything
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw IoError(path + ": cannot open for reading: " + std::strerror(errno));
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
-    throw IoError(path + ": is a directory, expected a timeline text file");
-  }
-  std::string line;  // the line being read (without '\n')
-  size_t line_no = 1;
-  uint64_t total = 0;
-  std::vector<char> chunk(size_t{1} << 16);
-  for (;;) {
-    const ssize_t r = ::read(fd, chunk.data(), chunk.size());
-    if (r < 0) {
-      if (errno == EINTR) continue;
-      throw IoError(path + ": read error: " + std::strerror(errno));
-    }
-    if (r == 0) break;
-    const size_t got = static_cast<size_t>(r);
-    total += got;
-    if (total > limits.max_bytes) {
-      throw DataError(path + ": more than " + std::to_string(limits.max_bytes) +
-                      " bytes, the most a timeline may hold (read up to line " + std::to_string(line_no) + ")");
-    }
-    size_t pos = 0;
-    while (pos < got) {
-      const char* begin = chunk.data() + pos;
-      const void* nl = std::memchr(begin, '\n', got - pos);
-      const size_t n = nl ? static_cast<size_t>(static_cast<const char*>(nl) - begin) : got - pos;
-      if (line.size() + n > limits.max_line_bytes) parser.LineTooLong(line_no);
-      line.append(begin, n);
-      pos += n;
-      if (nl) {
-        parser.Add(line, line_no++);
-        line.clear();
-        ++pos;
-      }
-    }
-  }
-  if (!line.empty()) parser.Add(line, line_no);
+  ReadTextLines(path, limits, parser.Source(),
+                [&](std::string_view line, size_t line_no) { parser.Add(line, line_no); });
   return parser.Finish();
+}
+
+std::vector<double> ReadQueryTimes(const std::string& path, const TimelineLimits& limits) {
+  const std::string expected = "one finite time in seconds within ±" + Num(limits.max_abs_time_s) + " s per line";
+  std::vector<double> times;
+  ReadTextLines(path, limits, {"a list of times", expected, "a text file of times"}, [&](std::string_view raw, size_t line_no) {
+    std::string_view line = raw;
+    if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    line = Trim(line);
+    if (line.empty()) return;
+    double t = 0.0;
+    if (!ParseNumber(line, t) || !(std::abs(t) <= limits.max_abs_time_s)) BadLine(path, line_no, raw, expected);
+    times.push_back(t);
+  });
+  if (times.empty()) {
+    throw DataError(path + ": no times (the input is empty or holds only comments and blank lines); expected " +
+                    expected);
+  }
+  return times;
 }
 
 }  // namespace evermap::spectral

@@ -98,6 +98,7 @@ std::vector<uint64_t> PlaceMap::CellKeys() const {
 PlaceMapBuilder::PlaceMapBuilder(PlaceDef def, const OctreeOptions& options)
     : def_(std::move(def)), options_(options),
       tree_(std::make_unique<SpectralOcTree>(options.resolution_m)),
+      cells_(0, options.Spectral()),
       scratch_(std::make_unique<ScanCells>()) {}
 PlaceMapBuilder::~PlaceMapBuilder() = default;
 PlaceMapBuilder::PlaceMapBuilder(PlaceMapBuilder&&) noexcept = default;
@@ -105,13 +106,20 @@ PlaceMapBuilder& PlaceMapBuilder::operator=(PlaceMapBuilder&&) noexcept = defaul
 
 void PlaceMapBuilder::Insert(Ticks stamp, const Eigen::Vector3f& origin,
                              std::span<const Eigen::Vector3f> points, bool registered) {
+  if (fed_ && stamp < *fed_) {
+    throw DataError("place " + def_.name + ": an observation at " + FormatIsoUtc(stamp) +
+                    " arrived after one at " + FormatIsoUtc(*fed_) + " and more than " +
+                    std::to_string(kReorderFrames) + " others: observations may be out of time order by at most " +
+                    std::to_string(kReorderFrames) + " frames");
+  }
   CastScan(*tree_, origin, points, {options_.min_range_m, options_.max_range_m}, *scratch_);
   if (stats_.frames == 0) stats_.first = stamp;
   stats_.first = std::min(stats_.first, stamp);
   stats_.last = std::max(stats_.last, stamp);
   ++stats_.frames;
   if (registered) ++stats_.registered;
-  epochs_.push_back({stamp, samples_.size()});
+  PendingFrame frame{stamp, {}};
+  frame.samples.reserve(scratch_->occupied.keys().size() + scratch_->free.keys().size());
   auto mark = [&](uint64_t packed, uint32_t occupied) {
     SpectralNode* node = tree_->Touch(UnpackKey(packed));
     if (node->cell() == kNoCell) {
@@ -119,12 +127,35 @@ void PlaceMapBuilder::Insert(Ticks stamp, const Eigen::Vector3f& origin,
       node->set_cell(static_cast<uint32_t>(keys_.size()));
       keys_.push_back(packed);
     }
-    samples_.push_back(node->cell() << 1 | occupied);
+    frame.samples.push_back(node->cell() << 1 | occupied);
   };
   for (uint64_t k : scratch_->occupied.keys()) mark(k, 1);
   for (uint64_t k : scratch_->free.keys()) mark(k, 0);
   stats_.samples += scratch_->occupied.keys().size() + scratch_->free.keys().size();
   stats_.occupied_samples += scratch_->occupied.keys().size();
+  // Stamp order, equal stamps in arrival order (as a stable sort would).
+  const auto at = std::upper_bound(pending_.begin(), pending_.end(), stamp,
+                                   [](Ticks t, const PendingFrame& f) { return t < f.stamp; });
+  pending_.insert(at, std::move(frame));
+  if (pending_.size() > kReorderFrames) {
+    Feed(cells_, pending_.front());
+    fed_ = pending_.front().stamp;
+    pending_.pop_front();
+  }
+}
+
+void PlaceMapBuilder::Feed(spectral::SpectralArrayBuilder& cells, const PendingFrame& frame) const {
+  if (cells.size() < keys_.size()) cells.AddStates(keys_.size() - cells.size());
+  std::vector<spectral::StateValue> batch;
+  batch.reserve(frame.samples.size());
+  for (uint32_t s : frame.samples) batch.push_back({s >> 1, static_cast<double>(s & 1)});
+  cells.Add(ToUnixSeconds(frame.stamp), batch);
+}
+
+size_t PlaceMapBuilder::MemoryBytes() const {
+  size_t pending = 0;
+  for (const PendingFrame& f : pending_) pending += sizeof(f) + f.samples.capacity() * sizeof(uint32_t);
+  return cells_.MemoryBytes() + keys_.capacity() * sizeof(uint64_t) + pending;
 }
 
 PlaceMap PlaceMapBuilder::Finish() const {
@@ -141,23 +172,12 @@ PlaceMap PlaceMapBuilder::Finish() const {
   for (size_t i = 0; i < n; ++i) final_index[by_key[i]] = static_cast<uint32_t>(i);
   for (size_t i = 0; i < n; ++i) map.tree_->Touch(UnpackKey(keys_[by_key[i]]))->set_cell(static_cast<uint32_t>(i));
 
-  // Epochs in time order (a rawlog may interleave sensors slightly).
-  std::vector<size_t> order(epochs_.size());
-  std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return epochs_[a].stamp < epochs_[b].stamp; });
-  spectral::SpectralArrayBuilder builder(n, options_.Spectral());
-  std::vector<spectral::StateValue> batch;
-  for (size_t e : order) {
-    const size_t begin = epochs_[e].begin;
-    const size_t end = e + 1 < epochs_.size() ? epochs_[e + 1].begin : samples_.size();
-    batch.clear();
-    for (size_t i = begin; i < end; ++i) {
-      batch.push_back({final_index[samples_[i] >> 1], static_cast<double>(samples_[i] & 1)});
-    }
-    builder.Add(ToUnixSeconds(epochs_[e].stamp), batch);
-  }
-  map.cells_ = builder.Finish(options_.max_order);
+  // The streamed sums plus the observations still held for reordering (on a
+  // copy: the builder keeps accepting observations).
+  spectral::SpectralArrayBuilder cells = cells_;
+  for (const PendingFrame& f : pending_) Feed(cells, f);
+  if (cells.size() < n) cells.AddStates(n - cells.size());
+  map.cells_ = cells.Finish(options_.max_order).Renumbered(final_index);
   return map;
 }
 

@@ -11,6 +11,7 @@
 #include "render/image_tracer.h"
 #include "render/ray_cache.h"
 #include "render/shading.h"
+#include "renderer_checks.h"
 
 namespace evermap::sim {
 
@@ -64,11 +65,13 @@ void StoreTile(const render::Shader& shader, const render::TileHits& hits, std::
 
 }  // namespace
 
-Renderer::Renderer(const Scene& scene) : impl_(std::make_unique<Impl>(scene)) {}
+Renderer::Renderer(const Scene& scene)
+    : impl_(std::make_unique<Impl>(scene)), pose_region_(internal::PoseRegionOf(scene)) {}
 Renderer::~Renderer() = default;
 
 cv::Mat Renderer::RenderPanorama(const Eigen::Isometry3d& camera_pose,
                                  const vision::EquirectCamera& camera) const {
+  CheckPose(camera_pose, "panorama camera pose");
   const auto rays = impl_->rays.Panorama(camera);
   cv::Mat out;
   out.allocator = render::FramePool();
@@ -84,6 +87,7 @@ cv::Mat Renderer::RenderPanorama(const Eigen::Isometry3d& camera_pose,
 
 cv::Mat Renderer::RenderPanoramaIds(const Eigen::Isometry3d& camera_pose,
                                     const vision::EquirectCamera& camera) const {
+  CheckPose(camera_pose, "panorama camera pose");
   const auto rays = impl_->rays.Panorama(camera);
   cv::Mat out(camera.height(), camera.width(), CV_32SC1);
   auto* ids = out.ptr<std::int32_t>();
@@ -101,6 +105,8 @@ cv::Mat Renderer::RenderPanoramaIds(const Eigen::Isometry3d& camera_pose,
 
 RgbdFrame Renderer::RenderRgbd(const Eigen::Isometry3d& camera_pose, const PinholeCamera& camera,
                                double max_range_m) const {
+  CheckPose(camera_pose, "RGB-D camera pose");
+  internal::CheckMaxRange(max_range_m, "RGB-D max_range_m");
   const auto rays = impl_->rays.Pinhole(camera);
   RgbdFrame frame;
   frame.colour.allocator = render::FramePool();
@@ -136,6 +142,8 @@ RgbdFrame Renderer::RenderRgbd(const Eigen::Isometry3d& camera_pose, const Pinho
 }
 
 std::vector<RayHit> Renderer::Cast(const std::vector<Ray>& rays, double max_range_m) const {
+  internal::CheckMaxRange(max_range_m, "ray max_range_m");
+  internal::CheckRays(*this, rays);
   std::vector<RayHit> out(rays.size());
   const auto t_far = static_cast<float>(max_range_m);
   constexpr double kInf = std::numeric_limits<double>::infinity();

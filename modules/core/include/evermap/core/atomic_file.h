@@ -89,11 +89,13 @@ class AtomicFileWriter {
 void WriteFileAtomically(const std::string& path, std::span<const uint8_t> bytes);
 void WriteFileAtomically(const std::string& path, std::string_view bytes);
 
-// Reads a whole file. IoError if it cannot be opened or read; DataError
-// naming the file and both sizes if it holds more than `max_bytes` bytes (the
-// limit is enforced while reading, so a huge or growing file or a pipe is
-// never read beyond it).
-std::vector<uint8_t> ReadFileBytes(const std::string& path, uint64_t max_bytes);
+// Reads a whole file. IoError if it cannot be opened or read (named by
+// OpenInputFile, input_file.h: "<path>: is a directory, expected
+// <expected>"); DataError naming the file and both sizes if it holds more
+// than `max_bytes` bytes (the limit is enforced while reading, so a huge or
+// growing file or a pipe is never read beyond it).
+std::vector<uint8_t> ReadFileBytes(const std::string& path, uint64_t max_bytes,
+                                   std::string_view expected = "a file");
 // The same for a file already open for reading (`fd`, not closed here;
 // `path` names it in messages): several files opened together are read from
 // one version even if their directory is replaced meanwhile.

@@ -62,7 +62,8 @@ class IniSection;  // ini.h
 std::string FormatNumber(double value);
 
 // `text` in double quotes for a message, with '"', '\' and control bytes
-// escaped and anything past 80 bytes elided (values may come from any file).
+// escaped and cut like ShownText (text.h): at most kMaxShownBytes bytes,
+// then "… (N bytes)" after the closing quote (values may come from any file).
 std::string QuoteValue(std::string_view text);
 
 // The candidate most similar to `name` (same letters ignoring case, or a

@@ -71,6 +71,9 @@ struct HorizonResult {
   // confusion[k][truth][chosen]: trials of order k; chosen == places.size()
   // is "none" (no place could be scored).
   std::vector<std::vector<std::vector<uint32_t>>> confusion;
+  // Every trial (labelled or not), in stream order, orders interleaved: the
+  // rows of trials_<modality>_<horizon>.csv.
+  std::vector<LocalisationTrial> trials;
 };
 
 struct PlaceBuildFigures {

@@ -13,7 +13,10 @@
 //   confusion_<images|occupancy>_<next_day|far_day>.png  one panel per order
 //                  (export/confusion_png.h);
 //   error_vs_order.png  error % against order, both modalities and
-//                  horizons, the paper's figures as markers.
+//                  horizons, the paper's figures as markers;
+//   trials_<images|occupancy>_<next_day|far_day>.csv  every trial, the
+//                  columns of `temporal localise --csv` (stamp,order,truth,
+//                  chosen,correct,d_<place>...).
 // Every file is written atomically; IoError on failure.
 #pragma once
 

@@ -22,7 +22,10 @@ namespace evermap::exporting {
 //             "static_features", "ltm", "stm", "ltm_per_stage": [S1..Sr],
 //             "stm_per_stage": [S1..Sn], "days": [{"day", "view_time_utc",
 //             "static_matches", "adaptive_matches", "yaw_deg", "added",
-//             "promoted", "forgotten", "ltm", "stm"}]}],
+//             "promoted", "forgotten", "ltm", "stm"}] (the kept records),
+//             "folded_days": {"days", "first_day", "last_day", "static_matches",
+//             "adaptive_matches", "added", "promoted", "forgotten"} (the
+//             records beyond [map_update] history_days: count, span, sums)}],
 //  "edges": [{"from", "to", "kind": "odometry"|"visual",
 //             "measurement": {"x", "y", "yaw_deg"}, "information": 3x3 rows}]}
 std::string MapSummaryJson(const map::HybridMap& map);

@@ -26,6 +26,8 @@
 //     node (similarity of the chosen view to the static view and to the LTM
 //     before the update, yaw, added / promoted / forgotten, sizes), and the
 //     day is added to applied_days.
+//  7. Retention: every node keeps its latest history_days day records; the
+//     older ones are folded into MapNode::folded (node.h).
 // The map is changed only when the whole update succeeded.
 #pragma once
 
@@ -41,6 +43,12 @@ namespace evermap::map {
 
 // The day number of `t` for days starting at day_boundary_h (UTC).
 int64_t DayNumber(Ticks t, double day_boundary_h);
+
+// Step 7: every node keeps its latest `keep` day records, the older ones
+// are folded into MapNode::folded (oldest first). A record of a day older
+// than the folded ones (a late update of a skipped day) is folded too, so the
+// folded days always precede the kept records (HybridMap::Validate).
+void FoldDayRecords(HybridMap& map, size_t keep);
 
 struct NodeUpdate {
   NodeId node = 0;

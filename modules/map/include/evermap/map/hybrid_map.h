@@ -4,7 +4,8 @@
 //
 // Invariant (checked by Validate): the node table and graph.poses have the
 // same ids, every edge joins two existing nodes, graph.root is a node (when
-// there are nodes), applied_days is strictly ascending.
+// there are nodes), applied_days is strictly ascending, a node's day records
+// ascend and its folded days (node.h) all precede them.
 #pragma once
 
 #include <map>

@@ -88,6 +88,12 @@ struct UpdateOptions {
   // from 1.17 (K = 1) to 1.44 (3), 1.48 (5) and 1.48 (every view) at the
   // best view and from 1.16 to 1.40 along the path; 5 is where it saturates.
   int views_per_node = 5;
+  // Day records (node.h DayRecord) kept per node: after an update a node
+  // keeps its latest history_days records, older ones are folded into its
+  // FoldedDays summary (count, first / last day, summed counters), so a
+  // bundle does not grow with the map's age. 90 covers the eight-week
+  // (56-day) episodic experiment, whose reports read every record.
+  int history_days = 90;
 
   static UpdateOptions FromConfig(const config::IniSection& section);
   std::optional<std::string> Validate() const;

@@ -29,12 +29,32 @@ struct DayRecord {
   friend bool operator==(const DayRecord&, const DayRecord&) = default;
 };
 
+// The day records a node no longer keeps (UpdateOptions::history_days):
+// how many were folded, which days they spanned and the totals of their
+// summable counters (sizes, yaw and stamps are per-day values and are
+// dropped). All zero when nothing was folded.
+struct FoldedDays {
+  uint64_t days = 0;      // records folded
+  int64_t first_day = 0;  // their first and last day number
+  int64_t last_day = 0;
+  uint64_t static_matches = 0;  // sums of the DayRecord fields
+  uint64_t adaptive_matches = 0;
+  uint64_t added = 0;
+  uint64_t promoted = 0;
+  uint64_t forgotten = 0;
+
+  // Adds `record` (first_day / last_day widen to include its day).
+  void Fold(const DayRecord& record);
+  friend bool operator==(const FoldedDays&, const FoldedDays&) = default;
+};
+
 struct MapNode {
   NodeId id = 0;
   Ticks created = 0;                   // stamp of the teach panorama
   vision::SphericalView static_view;   // the teach view, never changed
   AdaptiveView adaptive;               // memory-managed view
-  std::vector<DayRecord> days;         // ascending by day
+  std::vector<DayRecord> days;         // ascending by day, the latest history_days
+  FoldedDays folded;                   // the records before `days`
   friend bool operator==(const MapNode&, const MapNode&) = default;
 };
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -39,8 +40,16 @@ struct RayHit {
   std::uint32_t object_id = 0; // Box::object_id of the hit; 0 if no hit
 };
 
+// Poses given to the renderer (cameras, ray origins) must be finite and
+// within kPoseMarginM metres of the scene's bounding box (PoseRegion());
+// anything else is a DataError naming the pose and the allowed region,
+// raised before Embree sees it (far outside the world, float precision is
+// gone and Embree aborts). Ray directions must be finite and ranges
+// positive (not NaN).
 class Renderer {
  public:
+  static constexpr double kPoseMarginM = 1000.0;
+
   explicit Renderer(const Scene& scene);
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -63,9 +72,21 @@ class Renderer {
   // First hit along each ray, world frame; ranges beyond max_range_m are +inf.
   std::vector<RayHit> Cast(const std::vector<Ray>& rays, double max_range_m) const;
 
+  // The bounding box of the scene's boxes grown by kPoseMarginM on every
+  // side (around the origin for an empty scene).
+  const Eigen::AlignedBox3d& PoseRegion() const { return pose_region_; }
+  // Throws DataError "<what>: position (x, y, z) m is outside the region
+  // the renderer accepts: x in [..], y in [..], z in [..] m (the world's
+  // bounding box plus 1000 m)" (or "... is not finite") unless `pose` is
+  // finite and its position lies in PoseRegion(). `what` names the pose
+  // for the user ("--pose 1e20,4.5,0", "camera pose").
+  void CheckPose(const Eigen::Isometry3d& pose, const std::string& what) const;
+  void CheckPosition(const Eigen::Vector3d& position, const std::string& what) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  Eigen::AlignedBox3d pose_region_;
 };
 
 }  // namespace evermap::sim

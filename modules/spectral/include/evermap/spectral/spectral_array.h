@@ -67,6 +67,12 @@ class SpectralArray {
   // Indices (increasing) of the states whose estimate at t is >= threshold.
   std::vector<uint32_t> AboveThreshold(double t_s, double threshold) const;
 
+  // The same states renumbered: state s of this array is state new_index[s]
+  // of the result (gains and components move with their state; prediction
+  // of a state is unchanged). DataError unless new_index is a permutation
+  // of 0..size()-1.
+  SpectralArray Renumbered(std::span<const uint32_t> new_index) const;
+
   // Bytes held: the per-state arrays (by size) plus FixedBytes().
   size_t MemoryBytes() const;
   // The part independent of the states: the object and its candidate table.
@@ -119,6 +125,11 @@ class SpectralArrayBuilder {
   // ConfigError if options are invalid. Without t0, t0 = first observation.
   SpectralArrayBuilder(size_t num_states, NonUniformOptions options,
                        std::optional<double> t0_s = std::nullopt);
+
+  // Appends `count` never-observed states (indices size() ..
+  // size() + count - 1), so a caller can number states as it discovers them
+  // and feed observations as they arrive. ConfigError beyond 2^32 - 2 states.
+  void AddStates(size_t count);
 
   // DataError for a state index >= size(), a value outside [0, 1], a
   // non-finite time or a time earlier than the previous one.

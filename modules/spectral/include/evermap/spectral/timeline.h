@@ -10,10 +10,10 @@
 // A malformed line is a DataError naming the file, the line number, the text
 // and what was expected.
 //
-// Bounded input (TimelineLimits): the file is read in chunks and parsed as it
-// comes, so an endless or huge stream (/dev/zero, a runaway pipe) stops at
-// the first line longer than max_line_bytes or once max_bytes were read,
-// with an error naming the file (and the line). Times must be finite and
+// Bounded input (TimelineLimits, core/text_lines.h): the file is read in
+// chunks and parsed as it comes, so an endless or huge stream (/dev/zero, a
+// runaway pipe) stops at the first line longer than max_line_bytes or once
+// max_bytes were read, with an error naming the file (and the line). Times must be finite and
 // within ±max_abs_time_s (about ±3170 years around the time origin); a grid
 // needs a finite sample period in (0, max_sample_period_s] and a finite t0
 // in range (UsageError otherwise: they come from the command line). A
@@ -26,6 +26,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "evermap/core/text_lines.h"
 
 namespace evermap::spectral {
 
@@ -47,9 +49,9 @@ struct TimelineFormat {
   double t0_s = 0.0;
 };
 
-struct TimelineLimits {
-  uint64_t max_bytes = uint64_t{1} << 30;  // 1 GiB: a year at 1 Hz in "t s" lines is ~0.5 GiB
-  size_t max_line_bytes = 4096;
+// max_bytes and max_line_bytes: the text budget of every text reader
+// (core/text_lines.h), 1 GiB and 4096 bytes by default.
+struct TimelineLimits : TextLimits {
   double max_abs_time_s = 1e11;
   double max_sample_period_s = 1e9;  // about 31.7 years
 };
@@ -59,5 +61,11 @@ Timeline ParseTimeline(std::string_view text, const std::string& source,
 // Reads and parses a file as it is read (IoError if unreadable).
 Timeline ReadTimeline(const std::string& path, const TimelineFormat& format,
                       const TimelineLimits& limits = {});
+
+// The query times of `spectral predict --times`: one time in seconds per
+// line, '#' comments and blank lines allowed, each finite and within
+// ±limits.max_abs_time_s, under the text budget of `limits`. DataError
+// naming the file and line otherwise, or if the file holds no time.
+std::vector<double> ReadQueryTimes(const std::string& path, const TimelineLimits& limits = {});
 
 }  // namespace evermap::spectral

@@ -53,10 +53,17 @@ enum class PredictionRule {
   kTopK,       // the k features with the highest p(t)
 };
 
+// The default is top_k with k = 500, the size of one image's feature set
+// ([places_image_features] max_features): every place offers the matcher as
+// many features as the query brings, whatever their absolute probabilities.
+// The threshold rule depends on those: a feature re-verified in fewer than
+// half of its place's observations (lit half the day, a near-duplicate taking
+// its matches) has a mean visibility below 0.5, so at p >= 0.5 the static map
+// predicts almost nothing (Table I, README: 88 % error at every order).
 struct FeaturePredictionOptions {
-  PredictionRule rule = PredictionRule::kThreshold;  // key rule = threshold | top_k
-  double threshold = 0.5;  // in (0, 1]; the FreMEn state convention p >= 0.5 by default
-  int top_k = 1000;        // features per place for rule top_k
+  PredictionRule rule = PredictionRule::kTopK;  // key rule = threshold | top_k
+  double threshold = 0.5;  // in (0, 1]; for rule threshold
+  int top_k = 500;         // features per place for rule top_k
 
   // Keys: rule, threshold, top_k; all optional.
   static FeaturePredictionOptions FromConfig(const config::IniSection& section);

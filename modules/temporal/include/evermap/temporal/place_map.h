@@ -11,6 +11,24 @@
 // order-k model is the first k components of the stored model, so orders
 // 0..max_order are all available from one array.
 //
+// Memory bound (the year-long soak, bench/soak_year.cpp): the builder does
+// not keep the samples. Each observation is streamed into one
+// SpectralArrayBuilder (cells numbered as they are discovered, renumbered
+// in key order by Finish), which holds per cell a constant-size state or,
+// for a cell that changed, its spectral sums (8 + 32 C bytes, C = the
+// candidate periods); so the memory is bounded by the number of cells, not
+// by the number of samples, apart from what the exact backfill of a cell's
+// first change needs: 8 bytes per observation time and 12 bytes per gap in
+// the observations of a cell that has not changed yet (spectral_array.h).
+// (Before, every sample was kept until Finish: 4 bytes each, ~76 KB a day
+// in the soak's room, 27 MB a year.)
+// Observations may arrive out of time order (a rawlog interleaves sensors):
+// up to kReorderFrames of them are held and fed in stamp order (equal
+// stamps in arrival order), which gives exactly the model a full sort
+// would; an observation older than one already fed (more than
+// kReorderFrames frames late) is a DataError naming the place and both
+// times. (Before, any order was sorted at Finish.)
+//
 // Readers outside the module (the exports) see the cells through
 // ForEachCell / AxisKey / resolution_m, never through OctoMap: tree() is for
 // the module's own ray casting and map file codec, and OctoMap's headers
@@ -18,8 +36,10 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -120,6 +140,9 @@ class PlaceMap {
 
 class PlaceMapBuilder {
  public:
+  // Observations held for reordering before they are fitted (see above).
+  static constexpr size_t kReorderFrames = 64;
+
   PlaceMapBuilder(PlaceDef def, const OctreeOptions& options);
   ~PlaceMapBuilder();
   PlaceMapBuilder(PlaceMapBuilder&&) noexcept;
@@ -134,23 +157,32 @@ class PlaceMapBuilder {
   void SetReference(Cloud reference) { reference_ = std::move(reference); }
 
   // Ray casts one observation (origin and points in the place frame) taken
-  // at `stamp` and records a sample for every cell it marks.
+  // at `stamp` and records a sample for every cell it marks. DataError
+  // (nothing changed) if `stamp` is earlier than an observation already fed
+  // to the models (more than kReorderFrames observations late).
   void Insert(Ticks stamp, const Eigen::Vector3f& origin, std::span<const Eigen::Vector3f> points,
               bool registered = false);
   // Fits the cell models. DataError if there are more than 2^31 cells.
   PlaceMap Finish() const;
 
+  // Bytes held for the models: the streamed sums, the cell keys and the
+  // observations waiting to be reordered (not the octree).
+  size_t MemoryBytes() const;
+
  private:
-  struct Epoch {
+  struct PendingFrame {
     Ticks stamp;
-    size_t begin;  // into samples_
+    std::vector<uint32_t> samples;  // provisional index << 1 | occupied
   };
+  // Feeds one observation into `cells` (grown to every known cell first).
+  void Feed(spectral::SpectralArrayBuilder& cells, const PendingFrame& frame) const;
   PlaceDef def_;
   OctreeOptions options_;
   std::unique_ptr<SpectralOcTree> tree_;
-  std::vector<uint64_t> keys_;     // packed key by provisional index
-  std::vector<Epoch> epochs_;
-  std::vector<uint32_t> samples_;  // index << 1 | occupied
+  std::vector<uint64_t> keys_;         // packed key by provisional index
+  spectral::SpectralArrayBuilder cells_;  // by provisional index
+  std::deque<PendingFrame> pending_;   // ascending stamp, at most kReorderFrames
+  std::optional<Ticks> fed_;           // stamp of the latest observation in cells_
   std::unique_ptr<ScanCells> scratch_;
   Cloud reference_;
   PlaceStats stats_;

@@ -23,7 +23,10 @@ spectral::NonUniformOptions SpectralModelOptions(double base_period_s, int harmo
                                                  double min_span_periods);
 
 struct OctreeOptions {
-  double resolution_m = 1.0;      // cell edge (paper: 1 m; 0.05 m works)
+  // Cell edge. The paper's 1 m leaves a 58 deg / 5 m RGB-D camera 8-100
+  // cells per place (localisation fails 61-69 % of the time in the simulated
+  // office); 0.25 m fails 5-13 %, 0.05 m works too.
+  double resolution_m = 0.25;
   double max_range_m = 5.0;       // longer returns mark free space up to here only
   double min_range_m = 0.1;       // closer returns are dropped (sensor noise, robot body)
   int range_image_decimation = 4; // RGB-D: keep every n-th pixel per axis (when no stored cloud)
