@@ -47,7 +47,10 @@ function(evermap_fuzz_target name)
     set(target fuzz_seeded_${name})
     evermap_add_executable(${target} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS} evermap_fuzz_driver)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${ARG_INCLUDES})
-    set(replay --replay ${PROJECT_SOURCE_DIR}/tests/fuzz-regressions/${name})
+    # Every regression input goes through every decoder: tests/fuzz-regressions/
+    # (all its target folders) and the rawlog decoder's tests/data/rawlog-fuzz/.
+    set(replay --replay ${PROJECT_SOURCE_DIR}/tests/fuzz-regressions
+               --replay ${PROJECT_SOURCE_DIR}/tests/data/rawlog-fuzz)
     foreach(dir IN LISTS ARG_REPLAY)
       list(APPEND replay --replay ${dir})
     endforeach()
@@ -68,8 +71,7 @@ evermap_fuzz_target(timeline SOURCES fuzz_timeline.cpp DEPS evermap::spectral MU
 evermap_fuzz_target(model SOURCES fuzz_model.cpp DEPS evermap::spectral MUTATIONS 10000)
 evermap_fuzz_target(view SOURCES fuzz_view.cpp DEPS evermap::vision MUTATIONS 15000)
 # Each input forks a decoder process (~100 inputs/s): few mutants.
-evermap_fuzz_target(rawlog SOURCES fuzz_rawlog.cpp DEPS evermap::io MUTATIONS 60
-  REPLAY ${PROJECT_SOURCE_DIR}/tests/data/rawlog-fuzz)
+evermap_fuzz_target(rawlog SOURCES fuzz_rawlog.cpp DEPS evermap::io MUTATIONS 60)
 
 # Formats of the map bundle and of the temporal maps.
 evermap_fuzz_target(node SOURCES fuzz_node.cpp DEPS evermap::map

@@ -6,7 +6,8 @@
 //                        --mutations N [--max-len BYTES] [--write-inputs DIR]
 //
 // 1. every file of --seeds (sorted by name; at least one is required),
-// 2. every file of each --replay directory that exists (regression inputs),
+// 2. every file of each --replay directory that exists, subfolders included
+//    (regression inputs),
 // 3. N mutants of every seed (seeded_mutation.h; generator seed from NAME).
 // --write-inputs also writes every input run to DIR (input-<k>), e.g. to
 // measure the coverage of the CI run with a libFuzzer build (-runs=0 DIR).
@@ -128,7 +129,7 @@ void InstallFailureHooks(const std::string& name) {
 
 std::vector<fs::path> FilesIn(const fs::path& dir) {
   std::vector<fs::path> files;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
     if (e.is_regular_file() && e.path().filename() != "README.md") files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());

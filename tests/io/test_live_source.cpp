@@ -9,8 +9,8 @@
 #include <mrpt/obs/CObservationImage.h>
 #include <mrpt/serialization/CSerializable.h>
 
+#include <cctype>
 #include <filesystem>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -93,9 +93,14 @@ TEST(LiveSource, ImageDirCameraStreamsRecordsAndEnds) {
 
   // rawlog-grabber's names, decided at construction.
   const std::string rawlog = source.recording().rawlog;
-  EXPECT_TRUE(std::regex_match(fs::path(rawlog).filename().string(),
-                               std::regex(R"(run_\d{4}-\d\d-\d\d_\d\dh\d\dm\d\ds\.rawlog)")))
-      << rawlog;
+  // '0' in the template stands for any digit.
+  const std::string name = fs::path(rawlog).filename().string();
+  const std::string form = "run_0000-00-00_00h00m00s.rawlog";
+  bool matches = name.size() == form.size();
+  for (size_t i = 0; matches && i < form.size(); ++i) {
+    matches = form[i] == '0' ? std::isdigit(static_cast<unsigned char>(name[i])) != 0 : name[i] == form[i];
+  }
+  EXPECT_TRUE(matches) << rawlog;
   EXPECT_EQ(fs::path(source.recording().images_dir).filename().string(),
             fs::path(rawlog).stem().string() + "_Images");
 
