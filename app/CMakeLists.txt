@@ -4,13 +4,16 @@ evermap_add_executable(evermap_cli OUTPUT_NAME evermap
     experiment_command.cpp
     experiment_table1_command.cpp
     live_command.cpp
+    live_update.cpp
     localisation_output.cpp
     localise_command.cpp
     main.cpp
     map_command.cpp
     map_input.cpp
     map_inspect_command.cpp
+    map_update_common.cpp
     navigate_command.cpp
+    navigate_live.cpp
     navigation_report.cpp
     orders_arg.cpp
     pipeline_configs.cpp

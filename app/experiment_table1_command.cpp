@@ -4,15 +4,19 @@
 #include "experiment_table1_command.h"
 
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "evermap/core/atomic_file.h"
 #include "evermap/core/error.h"
 #include "evermap/core/progress.h"
+#include "evermap/core/sha256.h"
 #include "evermap/core/text.h"
 #include "evermap/core/time.h"
+#include "evermap/eval/table1_checkpoint.h"
 #include "evermap/eval/table1_experiment.h"
 #include "evermap/eval/table1_report.h"
 #include "orders_arg.h"
@@ -31,8 +35,34 @@ struct Table1Args {
   std::string orders = "0..4";
   uint64_t seed = 1;
   int threads = 2;
+  bool resume = false;
+  bool keep_rawlogs = false;
+  std::string stop_after;  // test hook, see --stop-after
   std::string ini, temporal_ini, sim_ini, output, command;
 };
+
+// What the options do not say about the inputs: the SHA-256 of every input
+// file (a resumed run must read the same ones).
+std::string InputsFingerprint(const Table1Args& a) {
+  namespace fs = std::filesystem;
+  const std::string world =
+      fs::exists(a.world) || a.world.find('/') != std::string::npos ? a.world : "ini/worlds/" + a.world + ".ini";
+  std::string text;
+  for (const auto& [name, path] : {std::pair<const char*, std::string>{"world", world},
+                                   {"ini", a.ini},
+                                   {"temporal_ini", a.temporal_ini},
+                                   {"sim_ini", a.sim_ini}}) {
+    text += std::string(text.empty() ? "" : " ") + name + "=";
+    text += path.empty() ? "-" : Sha256Hex(ReadFileBytes(path, uint64_t{1} << 28, "an input file"));
+  }
+  return text;
+}
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
 
 void RunTable1(const Table1Args& a, AppContext& ctx) {
   namespace fs = std::filesystem;
@@ -56,17 +86,43 @@ void RunTable1(const Table1Args& a, AppContext& ctx) {
   if (fs::exists(a.output) && !fs::is_directory(a.output)) {
     throw UsageError("-o " + a.output + ": exists and is not a folder");
   }
-  fs::create_directories(a.output);
+  eval::Table1Checkpoint checkpoint = eval::Table1Checkpoint::Open(a.output, a.resume, options, InputsFingerprint(a));
+  if (checkpoint.resumed()) {
+    ctx.logger.Info("resuming " + (fs::path(a.output) / "progress.json").string() + ": completed " +
+                    Joined(checkpoint.completed()));
+  }
+  eval::Table1Outputs outputs;
+  outputs.checkpoint = &checkpoint;
+  if (a.keep_rawlogs) outputs.rawlog_dir = (fs::path(a.output) / "rawlogs").string();
+  if (!a.stop_after.empty()) {
+    // Test hook: an interruption right after a stage was saved, through the
+    // real SIGTERM path (signal_cleanup.h: exit 143).
+    outputs.after_stage = [stop = a.stop_after](size_t stage) {
+      if (eval::kTable1StageNames[stage] == stop) std::raise(SIGTERM);
+    };
+  }
 
   ProgressLine progress("table1", 1000, ctx.ShowProgress(), "");
-  const eval::Table1Result result = eval::RunTable1Experiment(
-      world, sim_config.rig, sim_config.record, options, config, [&](const std::string& step, double fraction) {
-        progress.set_label("table1 (" + step + ")");
-        progress.Update(static_cast<uint64_t>(fraction * 1000));
-      });
+  eval::Table1Result result;
+  try {
+    result = eval::RunTable1Experiment(
+        world, sim_config.rig, sim_config.record, options, config,
+        [&](const std::string& step, double fraction) {
+          progress.set_label("table1 (" + step + ")");
+          progress.Update(static_cast<uint64_t>(fraction * 1000));
+        },
+        outputs);
+  } catch (const std::exception&) {
+    progress.Finish();
+    const std::vector<std::string> done = checkpoint.completed();
+    ctx.logger.Error("table1: the run stopped; completed stages: " + (done.empty() ? "none" : Joined(done)) +
+                     " (" + (fs::path(a.output) / "progress.json").string() + "); add --resume to continue");
+    throw;
+  }
   progress.Finish();
   eval::Table1ReportContext context{a.command, world.name()};
   eval::WriteTable1Report(result, context, a.output);
+  checkpoint.MarkReportWritten();
 
   std::cout << "table1 experiment: " << result.training_frames << " training observations over " << a.days
             << " days, test days " << FormatIsoUtc(result.test_days[0]).substr(0, 10) << " and "
@@ -83,6 +139,14 @@ void RunTable1(const Table1Args& a, AppContext& ctx) {
       }
       std::cout << line << "\n";
     }
+  }
+  if (!result.resumed_stages.empty()) {
+    std::cout << "  resumed: " << Joined(result.resumed_stages) << " loaded from the checkpoint\n";
+  }
+  for (const eval::KeptRawlog& r : result.rawlogs) {
+    std::cout << "  rawlog: " << r.path << " (" << r.entries << " entries, " << FormatFixed(r.bytes / 1e6, 1)
+              << " MB; " << r.image_files << " images, " << FormatFixed(r.image_bytes / 1e6, 1) << " MB in "
+              << r.images_dir << ")\n";
   }
   std::cout << "report: " << (fs::path(a.output) / "report.md").string() << "\n";
 }
@@ -108,12 +172,29 @@ void AddTable1Command(CLI::App& experiment, AppContext& ctx) {
   ctx.Reads(cmd->add_option("--temporal-ini", args->temporal_ini, "[temporal_*] sections, e.g. ini/temporal.ini")
                 ->type_name("FILE"));
   ctx.Reads(cmd->add_option("--sim-ini", args->sim_ini, "e.g. ini/sim.ini")->type_name("FILE"));
-  ctx.Writes(AddOutputOption(*cmd, args->output, "Output folder (report.md, table1.csv, summary.json, PNGs)", true));
+  ctx.Writes(AddOutputOption(*cmd, args->output,
+                             "Output folder (report.md, table1.csv, summary.json, PNGs; progress.json and "
+                             "checkpoint/ as stages finish); must be new or empty unless --resume",
+                             true));
+  cmd->add_flag("--resume", args->resume,
+                "Continue the run recorded in the output folder's progress.json after its last completed stage "
+                "(same settings and input files)");
+  cmd->add_flag("--keep-rawlogs", args->keep_rawlogs,
+                "Also write the runs as rawlogs: <output>/rawlogs/train, next_day, far_day.rawlog, images "
+                "external in <name>_Images (JPEG, as streamed), gzip level 1");
+  // Hidden test hook (tests/e2e/test_table1_resume_cli.cpp): raise SIGTERM
+  // once the named stage is saved, to test --resume deterministically.
+  cmd->add_option("--stop-after", args->stop_after, "")
+      ->check(CLI::IsMember({"training", "next_day", "far_day"}))
+      ->group("");
   ctx.Reads(cmd->get_option("--world"));
   cmd->callback([args, &ctx, cmd] {
     args->command = "evermap experiment table1";
     for (const CLI::Option* o : cmd->get_options()) {
-      if (o->count() == 0 || o->get_name() == "--help") continue;
+      if (o->count() == 0 || o->get_name() == "--help" || o->get_name() == "--resume" ||
+          o->get_name() == "--stop-after") {
+        continue;
+      }
       args->command += " " + o->get_name();
       if (o->get_expected_min() > 0) args->command += " " + o->as<std::string>();
     }

@@ -1,13 +1,15 @@
-// `evermap live --ini live.ini --map office.evmap [--mode localise]`: the
-// sensors of a rawlog-grabber INI run through MRPT's drivers
+// `evermap live --ini live.ini --map office.evmap [--mode localise|update]`:
+// the sensors of a rawlog-grabber INI run through MRPT's drivers
 // (io/live_source.h) and are recorded as rawlog-grabber records them; every
 // panorama is localised as it arrives with the localiser of `evermap
 // localise` (map/localiser.h). One line per panorama on stdout and, with
 // --json-lines, one JSON object per line (stamp, best_node, similarity,
 // yaw_deg, lag_ms = wall time of the result minus the panorama's arrival).
+// --mode update also applies the daily memory update at each day boundary
+// and at the end, saving the map each time (live_update.h).
 // Exit 0 once every sensor has ended; SIGINT/SIGTERM stop the sensors, close
-// the recording and then end the process as core/signal_cleanup.h says
-// (130/143). Wiring only.
+// the recording, apply the update (update mode) and then end the process as
+// core/signal_cleanup.h says (130/143). Wiring only.
 #include "live_command.h"
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <mrpt/obs/CObservationImage.h>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -29,6 +32,7 @@
 #include "evermap/map/map_bundle.h"
 #include "evermap/vision/angles.h"
 #include "evermap/vision/observation_view.h"
+#include "live_update.h"
 #include "map_input.h"
 
 namespace evermap::app {
@@ -44,6 +48,7 @@ struct LiveArgs {
   std::string record;
   std::string label = "PANO";
   std::string odometry = "auto";
+  bool wait = false;  // update mode: wait for another writer of the bundle
 };
 
 int64_t SteadyNowNs() {
@@ -62,15 +67,27 @@ void OnEvent(const io::LiveEvent& e, AppContext& ctx) {
 
 void RunLive(const LiveArgs& a, AppContext& ctx) {
   const MapConfig config = LoadMapConfig(a.map_ini);
-  const map::HybridMap hybrid = map::LoadBundle(a.map);
-  const vision::EquirectCamera camera = MapCamera(hybrid, a.map);
+  std::ofstream json_out;
+  std::optional<LiveUpdate> update;  // update mode: holds the bundle's lock until the end
+  std::optional<map::HybridMap> loaded;
+  if (a.mode == "update") {
+    const LiveUpdate::Output output{&std::cout, a.json_lines.empty() ? nullptr : &json_out};
+    update.emplace(a.map, a.map_ini, config, a.wait, output, ctx);
+  } else {
+    loaded = map::LoadBundle(a.map);
+  }
+  const map::HybridMap& hybrid = update ? update->map() : *loaded;
+  const vision::EquirectCamera camera = update ? update->camera() : MapCamera(hybrid, a.map);
   map::ViewMode views = config.pipeline.localise.mode;
   if (!a.views.empty()) views = *map::ParseViewMode(a.views);
-  const map::Localiser localiser(hybrid, views, config.pipeline.localise, config.pipeline.matching,
-                                 config.pipeline.pose);
+  // The adaptive views change with every update: update mode localises
+  // against them through LiveUpdate; static views never change.
+  std::optional<map::Localiser> localiser;
+  if (!update || views == map::ViewMode::kStatic) {
+    localiser.emplace(hybrid, views, config.pipeline.localise, config.pipeline.matching, config.pipeline.pose);
+  }
   vision::FeatureExtractor extractor(config.features);
 
-  std::ofstream json_out;
   if (!a.json_lines.empty()) {
     json_out.open(a.json_lines, std::ios::out | std::ios::trunc);
     if (!json_out) throw IoError(ErrnoMessage("--json-lines " + a.json_lines + ": cannot create", errno));
@@ -92,8 +109,15 @@ void RunLive(const LiveArgs& a, AppContext& ctx) {
   const io::SourceStats delivered = source.Run([&](const io::SourceItem& item) {
     const auto* image = dynamic_cast<const mrpt::obs::CObservationImage*>(item.observation);
     if (image == nullptr || image->sensorLabel != a.label) return;
-    const vision::SphericalView view = vision::ViewFromObservation(*image, camera, extractor);
-    const map::LocaliseResult r = localiser.Localise(view);
+    vision::SphericalView view = vision::ViewFromObservation(*image, camera, extractor);
+    map::LocaliseResult r;
+    if (localiser) r = localiser->Localise(view);
+    if (update) {
+      map::Keyframe k{image->timestamp.time_since_epoch().count(), item.odometry.value_or(Pose2D{}),
+                      std::move(view)};
+      map::LocaliseResult adaptive = update->Add(std::move(k));
+      if (!localiser) r = std::move(adaptive);
+    }
     const double lag_ms = static_cast<double>(SteadyNowNs() - source.current_arrival_ns()) * 1e-6;
     ++panoramas;
     if (r.best) ++localised;
@@ -134,6 +158,10 @@ void RunLive(const LiveArgs& a, AppContext& ctx) {
   if (run.late > 0) std::cout << " (" << run.late << " arrived after the reorder window, out of order)";
   if (run.undelivered > 0) std::cout << "; " << run.undelivered << " recorded but not localised (stopped)";
   std::cout << "\n" << std::flush;
+  if (update) {
+    update->Finish();  // also after a stop: the day so far is applied and saved
+    std::cout << update->Summary() << "\n" << std::flush;
+  }
   if (json_out.is_open()) {
     json_out.close();
     if (!json_out) throw IoError("--json-lines " + a.json_lines + ": write failed");
@@ -160,15 +188,19 @@ void AddLiveCommands(CLI::App& root, AppContext& ctx) {
                 ->required()
                 ->type_name("FILE"));
   ctx.Reads(cmd->add_option("--map", args->map, "Map bundle directory (*.evmap)")->required()->type_name("DIR"));
-  cmd->add_option("--mode", args->mode, "What to do with the stream: localise")
-      ->check(CLI::IsMember({"localise"}))
+  cmd->add_option("--mode", args->mode,
+                  "What to do with the stream: localise | update (also apply the daily memory update at each "
+                  "[map_update] day_boundary_h on the panoramas' stamps and at the end, saving the map)")
+      ->check(CLI::IsMember({"localise", "update"}))
       ->capture_default_str();
   ctx.Reads(cmd->add_option("--map-ini", args->map_ini, "map pipeline and vision sections, e.g. ini/map.ini")
                 ->type_name("FILE"));
   cmd->add_option("--views", args->views,
                   "Reference views: static (teach) | adaptive (LTM); default [map_localise] mode")
       ->check(CLI::IsMember({"static", "adaptive"}));
-  ctx.Writes(cmd->add_option("--json-lines", args->json_lines, "Also write one JSON object per panorama and line")
+  ctx.Writes(cmd->add_option("--json-lines", args->json_lines,
+                             "Also write one JSON object per panorama (and, with --mode update, one per "
+                             "applied update, \"event\": \"update\") and line")
                  ->type_name("FILE"));
   ctx.Writes(cmd->add_option("--record", args->record,
                              "Directory of the recording (default: where [global] rawlog_prefix says)")
@@ -177,6 +209,9 @@ void AddLiveCommands(CLI::App& root, AppContext& ctx) {
   cmd->add_option("--odometry", args->odometry, "Odometry policy: auto | observations | actions")
       ->check(CLI::IsMember({"auto", "observations", "actions"}))
       ->capture_default_str();
+  cmd->add_flag("--wait", args->wait,
+                "With --mode update: if another evermap command is updating the map, wait for it instead of "
+                "failing");
   cmd->callback([args, &ctx] { RunLive(*args, ctx); });
 }
 

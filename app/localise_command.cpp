@@ -1,6 +1,8 @@
 // `evermap localise`: the node of every panorama of a rawlog, against the
 // static (teach) or adaptive (LTM) reference views of a map
-// (modules/map/localiser.h). Wiring only.
+// (modules/map/localiser.h). The panoramas come from --rawlog FILE or
+// --live INI (source_arg.h: a signal ends a live input, then every panorama
+// received is localised and reported). Wiring only.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -24,7 +26,7 @@ namespace {
 
 struct LocaliseArgs {
   std::string map;
-  RawlogInput rawlog;
+  SourceInput input;
   std::string ini;
   std::string mode;  // empty: [map_localise] mode
   std::string csv;
@@ -38,8 +40,9 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   const vision::EquirectCamera camera = MapCamera(hybrid, a.map);
   map::ViewMode mode = config.pipeline.localise.mode;
   if (!a.mode.empty()) mode = *map::ParseViewMode(a.mode);
-  io::RawlogSource source = OpenRawlog(a.rawlog);
-  const map::KeyframeRead read = ReadKeyframes(source, a.label, camera, config.features, false, ctx);
+  InputSource source = OpenSource(a.input, ctx);
+  const map::KeyframeRead read = ReadKeyframes(source.get(), a.label, camera, config.features, false, ctx);
+  source.EndOfInput(ctx);
   const map::Localiser localiser(hybrid, mode, config.pipeline.localise, config.pipeline.matching,
                                  config.pipeline.pose);
 
@@ -71,7 +74,8 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   if (a.json) {
     nlohmann::json j;
     j["map"] = a.map;
-    j["rawlog"] = a.rawlog.path;
+    j["rawlog"] = source.rawlog_path();
+    if (source.live()) j["live"] = a.input.live;
     j["mode"] = map::ViewModeName(mode);
     j["panoramas"] = read.keyframes.size();
     j["localised"] = localised;
@@ -106,8 +110,7 @@ void AddLocaliseCommands(CLI::App& root, AppContext& ctx) {
   ctx.Reads(cmd->add_option("--map", args->map, "Map bundle directory (*.evmap)")
                 ->required()
                 ->type_name("DIR"));
-  AddRawlogInput(*cmd, args->rawlog, "Rawlog with the query panoramas");
-  ctx.Reads(cmd->get_option("--rawlog"));
+  AddSourceInput(*cmd, args->input, "Rawlog with the query panoramas", ctx);
   ctx.Reads(AddIniOption(*cmd, args->ini, "map pipeline and vision sections, e.g. ini/map.ini"));
   cmd->add_option("--mode", args->mode,
                   "Reference views: static (teach) | adaptive (LTM); default [map_localise] mode")

@@ -15,6 +15,7 @@
 #include "evermap/core/error.h"
 #include "evermap/core/signal_cleanup.h"
 #include "evermap/core/std_streams.h"
+#include "evermap/sim/sim_sensor.h"
 
 #ifndef EVERMAP_VERSION
 #define EVERMAP_VERSION "unknown"
@@ -50,6 +51,10 @@ void AddHelpCommand(CLI::App& root) {
 }
 
 int RunEvermap(int argc, char** argv) {
+  // The simulator as an MRPT driver (CEvermapSimSensor), so every --live
+  // rawlog-grabber INI can name it (Debian links --as-needed: registered
+  // explicitly, not by a static initialiser).
+  evermap::sim::RegisterSimSensorDriver();
   evermap::app::AppContext ctx;
   CLI::App root(
       "evermap: long-term mapping, localisation and navigation for service robots in changing "

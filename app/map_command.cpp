@@ -1,5 +1,8 @@
 // `evermap map build | update`: teach a map from a rawlog and apply daily
-// updates to it (modules/map: teach.h, daily_update.h). Wiring only.
+// updates to it (modules/map: teach.h, daily_update.h). The run comes from
+// --rawlog FILE or --live INI (source_arg.h): a signal ends a live input, then
+// the map is taught / updated from what was received and saved atomically.
+// Wiring only.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,31 +20,22 @@
 #include "evermap/map/teach.h"
 #include "evermap/vision/angles.h"
 #include "map_input.h"
-#include "source_arg.h"
 #include "map_inspect_command.h"
+#include "map_update_common.h"
+#include "source_arg.h"
 
 namespace evermap::app {
 namespace {
 
 // ---- build -------------------------------------------------------------------
 struct BuildArgs {
-  RawlogInput rawlog;
+  SourceInput input;
   std::string ini;
   std::string output;
   std::string label = "PANO";
   bool json = false;
   bool wait = false;
 };
-
-// Held for the whole load-modify-save (map_bundle.h, "Writers and readers").
-FileLock LockForUpdate(const std::string& bundle, bool wait, AppContext& ctx) {
-  FileLockOptions options;
-  options.wait = wait;
-  options.on_wait = [&](const std::string& holder) {
-    ctx.logger.Warn(bundle + " is locked by " + holder + "; waiting for it (--wait)");
-  };
-  return map::LockBundle(bundle, options);
-}
 
 void AddWaitFlag(CLI::App& cmd, bool& wait) {
   cmd.add_flag("--wait", wait,
@@ -52,22 +46,24 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
   map::CheckBundleReplaceable(a.output);  // before the work, not after it
   const FileLock lock = LockForUpdate(a.output, a.wait, ctx);
   const MapConfig config = LoadMapConfig(a.ini);
-  io::RawlogSource source = OpenRawlog(a.rawlog);
+  InputSource source = OpenSource(a.input, ctx);
   const map::KeyframeRead read =
-      ReadKeyframes(source, a.label, config.camera, config.features, true, ctx);
+      ReadKeyframes(source.get(), a.label, config.camera, config.features, true, ctx);
+  source.EndOfInput(ctx);
   if (read.keyframes.empty()) {
-    throw DataError(a.rawlog.path + ": no panoramas labelled \"" + ShownText(a.label) + "\" with odometry (" +
+    throw DataError(source.Name() + ": no panoramas labelled \"" + ShownText(a.label) + "\" with odometry (" +
                     std::to_string(read.panoramas) + " panoramas, " +
                     std::to_string(read.observations) + " observations)");
   }
   map::TeachResult taught = map::Teach(read.keyframes, config.pipeline);
-  taught.map.teach_source = std::filesystem::path(a.rawlog.path).filename().string();
+  taught.map.teach_source = std::filesystem::path(source.rawlog_path()).filename().string();
   map::SaveBundle(taught.map, a.output);
   const map::TeachReport& r = taught.report;
 
   nlohmann::json j;
   j["map"] = a.output;
-  j["rawlog"] = a.rawlog.path;
+  j["rawlog"] = source.rawlog_path();
+  if (source.live()) j["live"] = a.input.live;
   j["panoramas"] = read.keyframes.size();
   j["travelled_m"] = r.travelled_m;
   j["nodes"] = taught.map.nodes.size();
@@ -106,7 +102,7 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
 // ---- update ------------------------------------------------------------------
 struct UpdateArgs {
   std::string map;
-  RawlogInput rawlog;
+  SourceInput input;
   std::string ini;
   std::string label = "PANO";
   bool json = false;
@@ -118,20 +114,10 @@ void RunUpdate(const UpdateArgs& a, AppContext& ctx) {
   map::LocateBundle(a.map);  // a missing bundle is reported before any lock file is made
   const FileLock lock = LockForUpdate(a.map, a.wait, ctx);
   map::HybridMap hybrid = map::LoadBundle(a.map);
-  const vision::EquirectCamera camera = MapCamera(hybrid, a.map);
-  if (config.camera && !(*config.camera == camera)) {
-    ctx.logger.Warn("[vision_camera] differs from the map's camera; using the map's");
-  }
-  const vision::DetectorKind detector = hybrid.nodes.begin()->second.static_view.detector();
-  if (config.features.detector != detector) {
-    throw ConfigError(a.ini + " [vision_features] detector: differs from the detector the map " +
-                      a.map + " was built with");
-  }
-  if (!(config.pipeline.memory == hybrid.memory_options)) {
-    ctx.logger.Warn("[memory] differs from the map's memory options; the map's are used");
-  }
-  io::RawlogSource source = OpenRawlog(a.rawlog);
-  const map::KeyframeRead read = ReadKeyframes(source, a.label, camera, config.features, false, ctx);
+  const vision::EquirectCamera camera = CheckUpdateConfig(config, hybrid, a.ini, a.map, ctx);
+  InputSource source = OpenSource(a.input, ctx);
+  const map::KeyframeRead read = ReadKeyframes(source.get(), a.label, camera, config.features, false, ctx);
+  source.EndOfInput(ctx);
   const map::UpdateResult result = map::ApplyDailyUpdate(hybrid, read.keyframes, config.pipeline);
   bool changed = false;
   for (const auto& d : result.days) changed = changed || !d.skipped;
@@ -140,58 +126,18 @@ void RunUpdate(const UpdateArgs& a, AppContext& ctx) {
   const int64_t teach_day = map::DayNumber(hybrid.created, config.pipeline.update.day_boundary_h);
   nlohmann::json j;
   j["map"] = a.map;
-  j["rawlog"] = a.rawlog.path;
+  j["rawlog"] = source.rawlog_path();
+  if (source.live()) j["live"] = a.input.live;
   j["panoramas"] = read.keyframes.size();
   j["saved"] = changed;
   nlohmann::json days = nlohmann::json::array();
-  for (const map::DayUpdate& d : result.days) {
-    nlohmann::json jd;
-    jd["day"] = d.day;
-    jd["day_since_teach"] = d.day - teach_day + 1;
-    jd["skipped"] = d.skipped;
-    jd["views"] = d.views;
-    jd["localised"] = d.localised;
-    nlohmann::json nodes = nlohmann::json::array();
-    for (const map::NodeUpdate& n : d.nodes) {
-      const map::DayRecord& r = n.record;
-      nodes.push_back({{"node", n.node},
-                       {"time", FormatIsoUtc(r.view_time)},
-                       {"matches", r.adaptive_matches},
-                       {"static_matches", r.static_matches},
-                       {"yaw_deg", vision::RadToDeg(r.yaw_rad)},
-                       {"views_used", n.views_used},
-                       {"matched_stored", n.matched_stored},
-                       {"added", r.added},
-                       {"promoted", r.promoted},
-                       {"forgotten", r.forgotten},
-                       {"ltm", r.ltm_size},
-                       {"stm", r.stm_size}});
-    }
-    jd["nodes"] = nodes;
-    days.push_back(jd);
-  }
+  for (const map::DayUpdate& d : result.days) days.push_back(DayUpdateJson(d, teach_day));
   j["days"] = days;
   if (a.json) {
     std::cout << j.dump(2) << "\n";
     return;
   }
-  for (const auto& d : days) {
-    std::cout << "day " << d["day_since_teach"].get<int64_t>() << " (" << d["views"].get<int>()
-              << " panoramas): ";
-    if (d["skipped"].get<bool>()) {
-      std::cout << "already applied, skipped (not counted again)\n";
-      continue;
-    }
-    std::cout << d["localised"].get<int>() << " localised, " << d["nodes"].size()
-              << " nodes updated\n";
-    for (const auto& n : d["nodes"]) {
-      std::cout << "  node " << n["node"].get<int>() << ": " << n["matches"].get<int>()
-                << " matches (" << n["static_matches"].get<int>() << " static), added "
-                << n["added"].get<int>() << ", promoted " << n["promoted"].get<int>()
-                << ", forgotten " << n["forgotten"].get<int>() << "; LTM " << n["ltm"].get<int>()
-                << ", STM " << n["stm"].get<int>() << "\n";
-    }
-  }
+  for (const auto& d : days) PrintDayUpdate(std::cout, d);
   std::cout << (changed ? "saved " + a.map : "nothing to apply; " + a.map + " unchanged") << "\n";
 }
 
@@ -205,8 +151,7 @@ void AddMapCommands(CLI::App& root, AppContext& ctx) {
   auto build = std::make_shared<BuildArgs>();
   auto* b =
       map_cmd->add_subcommand("build", "Teach: build a map from a run's panoramas and odometry");
-  AddRawlogInput(*b, build->rawlog, "Teach run rawlog");
-  ctx.Reads(b->get_option("--rawlog"));
+  AddSourceInput(*b, build->input, "Teach run rawlog", ctx);
   ctx.Reads(AddIniOption(*b, build->ini, "map pipeline and vision sections, e.g. ini/map.ini"));
   ctx.OwnsBundle(AddOutputOption(*b, build->output, "Map bundle directory to write (*.evmap)", true));
   AddWaitFlag(*b, build->wait);
@@ -220,8 +165,7 @@ void AddMapCommands(CLI::App& root, AppContext& ctx) {
   ctx.OwnsBundle(u->add_option("--map", update->map, "Map bundle directory (*.evmap), updated in place")
                      ->required()
                      ->type_name("DIR"));
-  AddRawlogInput(*u, update->rawlog, "The day's rawlog");
-  ctx.Reads(u->get_option("--rawlog"));
+  AddSourceInput(*u, update->input, "The day's rawlog", ctx);
   ctx.Reads(AddIniOption(*u, update->ini, "map pipeline and vision sections, e.g. ini/map.ini"));
   AddWaitFlag(*u, update->wait);
   u->add_option("--label", update->label, "Sensor label of the panoramas")->capture_default_str();

@@ -1,7 +1,9 @@
-// `evermap navigate`: one closed-loop route run of the simulated robot by
-// visual heading (eval/sim_navigation.h), and `evermap heading`: the same
-// route guide open loop over a recorded run (navigation/route_guide.h).
-// Wiring only.
+// `evermap navigate`: one closed-loop route run by visual heading, either of
+// the simulated robot in-process, scored against ground truth
+// (eval/sim_navigation.h), or with --live of a robot-base plugin driven with
+// the panoramas of live sensors (navigate_live.h); and `evermap heading`:
+// the same route guide open loop over a recorded run
+// (navigation/route_guide.h). Wiring only.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -24,6 +26,7 @@
 #include "evermap/navigation/navigation_config.h"
 #include "evermap/vision/angles.h"
 #include "map_input.h"
+#include "navigate_live.h"
 #include "navigation_report.h"
 #include "sim_common.h"
 #include "source_arg.h"
@@ -48,7 +51,34 @@ struct NavigateArgs {
   std::string sim_ini;
   uint64_t seed = 1;
   bool json = false;
+  // --live: the robot-base plugin and live sensors instead of the simulator.
+  std::string live;
+  std::string robot_plugin;
+  std::string robot_ini;
+  std::string robot_section = "robot";
+  std::string label = "PANO";
+  double max_panorama_age_s = 2.0;
 };
+
+LiveNavigateArgs LiveArgsOf(const NavigateArgs& a) {
+  LiveNavigateArgs l;
+  l.map = a.map;
+  l.route = a.route;
+  l.mode = a.mode;
+  l.avoid = a.avoid;
+  l.ini = a.ini;
+  l.navigation_ini = a.navigation_ini;
+  l.live = a.live;
+  l.record = a.record;
+  l.label = a.label;
+  l.robot_plugin = a.robot_plugin;
+  l.robot_ini = a.robot_ini;
+  l.robot_section = a.robot_section;
+  l.max_panorama_age_s = a.max_panorama_age_s;
+  l.csv = a.csv;
+  l.json = a.json;
+  return l;
+}
 
 // The teach rawlog that holds the map's true path: --taught, or the map's
 // teach source looked up beside the map, in the working directory and in
@@ -175,42 +205,82 @@ void RunHeading(const HeadingArgs& a, AppContext& ctx) {
 
 void AddNavigationCommands(CLI::App& root, AppContext& ctx) {
   auto args = std::make_shared<NavigateArgs>();
-  auto* cmd = root.add_subcommand("navigate", "Drive a taught route closed loop by visual heading (simulated robot)");
+  auto* cmd = root.add_subcommand("navigate", "Drive a taught route closed loop by visual heading (simulated robot, "
+                                              "or with --live a robot-base plugin)");
   cmd->add_option("--map", args->map, "Map bundle directory (*.evmap)")->required()->type_name("DIR");
   cmd->add_option("--route", args->route, "Nodes in driving order: 0..9, 3,4,5, 0..4,7 or loop (default: every node)")
       ->type_name("R");
   cmd->add_option("--sim", args->world, "World file, or a name N for ini/worlds/N.ini")
       ->capture_default_str()
       ->type_name("W");
-  cmd->add_option("--start", args->start, "Start time, UTC (e.g. 2026-11-03T10:00)")->required()->type_name("TIME");
-  cmd->add_option("--start-pose", args->start_pose,
-                  "True start pose x,y,yaw_deg (default: near the route's first node, seeded offset <= 0.2 m, 10 deg)")
-      ->type_name("P");
+  auto* start = cmd->add_option("--start", args->start, "Start time, UTC (e.g. 2026-11-03T10:00); required without --live")
+                    ->type_name("TIME");
+  auto* start_pose = cmd->add_option(
+      "--start-pose", args->start_pose,
+      "True start pose x,y,yaw_deg (default: near the route's first node, seeded offset <= 0.2 m, 10 deg)")
+                         ->type_name("P");
   cmd->add_option("--mode", args->mode, "Reference views: static (teach) | adaptive (LTM); default [map_localise] mode")
       ->check(CLI::IsMember({"static", "adaptive"}));
   cmd->add_option("--avoid", args->avoid, "Obstacle avoidance: paper (sonar rules) | ptg (MRPT reactive navigator); "
                                           "default [navigation] avoid")
       ->check(CLI::IsMember({"paper", "ptg"}));
-  cmd->add_option("--record", args->record, "Also record the run as an MRPT rawlog")->type_name("FILE");
-  cmd->add_option("--csv", args->csv, "Write the trajectory (true and odometry poses) as CSV")->type_name("FILE");
-  cmd->add_option("--png", args->png, "Draw the driven and the taught path over the floor plan")->type_name("FILE");
-  cmd->add_option("--taught", args->taught,
-                  "The map's teach rawlog, for its ground truth (default: the map's teach source, looked up beside "
-                  "the map, here and in rawlogs/)")
+  cmd->add_option("--record", args->record,
+                  "Also record the run as an MRPT rawlog (with --live: the DIR of the sensors' recording, default "
+                  "where [global] rawlog_prefix says)")
       ->type_name("FILE");
+  cmd->add_option("--csv", args->csv, "Write the trajectory (true and odometry poses; with --live odometry) as CSV")
+      ->type_name("FILE");
+  auto* png =
+      cmd->add_option("--png", args->png, "Draw the driven and the taught path over the floor plan")->type_name("FILE");
+  auto* taught = cmd->add_option("--taught", args->taught,
+                                 "The map's teach rawlog, for its ground truth (default: the map's teach source, "
+                                 "looked up beside the map, here and in rawlogs/)")
+                     ->type_name("FILE");
   AddIniOption(*cmd, args->ini, "map pipeline and vision sections, e.g. ini/map.ini");
   cmd->add_option("--navigation-ini", args->navigation_ini, "[navigation*] and MRPT navigator sections, e.g. "
                                                             "ini/navigation.ini (default: built-in values)")
       ->type_name("FILE");
-  cmd->add_option("--sim-ini", args->sim_ini, "[sim_*] sections, e.g. ini/sim.ini (default: built-in values)")
-      ->type_name("FILE");
-  cmd->add_option("--seed", args->seed, "Seed of the start offset, odometry and sensor noise")->capture_default_str();
+  auto* sim_ini = cmd->add_option("--sim-ini", args->sim_ini, "[sim_*] sections, e.g. ini/sim.ini (default: built-in values)")
+                     ->type_name("FILE");
+  auto* seed =
+      cmd->add_option("--seed", args->seed, "Seed of the start offset, odometry and sensor noise")->capture_default_str();
   AddJsonFlag(*cmd, args->json);
-  for (const char* input : {"--map", "--sim", "--taught", "--ini", "--navigation-ini", "--sim-ini"}) {
+  auto* live = cmd->add_option("--live", args->live,
+                               "Drive a real robot: the sensors of this rawlog-grabber INI (recorded as "
+                               "rawlog-grabber does) give the panoramas, --robot-plugin the robot")
+                   ->type_name("INI");
+  auto* plugin = cmd->add_option("--robot-plugin", args->robot_plugin,
+                                 "With --live: the robot-base plugin (.so, evermap/navigation/robot_plugin_abi.h)")
+                     ->type_name("FILE");
+  auto* robot_ini =
+      cmd->add_option("--robot-ini", args->robot_ini, "With --live: the INI holding the plugin's section (default: "
+                                                      "the --live file)")
+          ->type_name("FILE");
+  auto* robot_section = cmd->add_option("--robot-section", args->robot_section, "With --live: the plugin's section")
+                            ->capture_default_str();
+  auto* label = cmd->add_option("--label", args->label, "With --live: sensor label of the panoramas")
+                    ->capture_default_str();
+  auto* age = cmd->add_option("--max-panorama-age-s", args->max_panorama_age_s,
+                              "With --live: stop the robot while the newest panorama is older than this")
+                  ->capture_default_str();
+  for (CLI::Option* sim_only : {start, start_pose, png, taught, sim_ini, seed, cmd->get_option("--sim")}) {
+    live->excludes(sim_only);
+  }
+  for (CLI::Option* live_only : {plugin, robot_ini, robot_section, label, age}) live_only->needs(live);
+  for (const char* input : {"--map", "--sim", "--taught", "--ini", "--navigation-ini", "--sim-ini", "--live",
+                            "--robot-plugin", "--robot-ini"}) {
     ctx.Reads(cmd->get_option(input));
   }
   for (const char* output : {"--record", "--csv", "--png"}) ctx.Writes(cmd->get_option(output));
-  cmd->callback([args, &ctx] { RunNavigate(*args, ctx); });
+  cmd->callback([args, &ctx] {
+    if (!args->live.empty()) {
+      if (args->robot_plugin.empty()) throw CLI::RequiredError("--robot-plugin (with --live)");
+      RunNavigateLive(LiveArgsOf(*args), ctx);
+      return;
+    }
+    if (args->start.empty()) throw CLI::RequiredError("--start");
+    RunNavigate(*args, ctx);
+  });
 
   auto hargs = std::make_shared<HeadingArgs>();
   auto* heading = root.add_subcommand("heading", "The route guide's heading, open loop, for every panorama of a "

@@ -166,6 +166,114 @@ std::string RunText(const eval::SimNavigationRun& run, const eval::SimNavigation
   return out;
 }
 
+std::string LiveTrajectoryCsv(const navigation::LiveNavigationRun& run) {
+  std::string csv = "wall_s,time_s,odo_x,odo_y,odo_yaw_deg,speed_mps,state,nodes_reached,avoiding,stale,step_ms\n";
+  for (const navigation::LiveStep& s : run.steps) {
+    csv += FormatFixed(s.wall_s, 3) + "," + FormatFixed(s.time_s, 3) + "," + FormatFixed(s.odometry.x, 4) + "," +
+           FormatFixed(s.odometry.y, 4) + "," + FormatFixed(vision::RadToDeg(s.odometry.yaw), 2) + "," +
+           FormatFixed(s.speed_mps, 3) + "," + navigation::GuideStateName(s.state) + "," +
+           std::to_string(s.nodes_reached) + "," + (s.avoiding ? "1" : "0") + "," + (s.stale ? "1" : "0") + "," +
+           FormatFixed(s.step_ms, 1) + "\n";
+  }
+  return csv;
+}
+
+nlohmann::json LiveRunJson(const navigation::LiveNavigationRun& run, const LiveRunInfo& info) {
+  std::vector<navigation::GuideSample> guide_samples;
+  std::vector<navigation::Point2> odometry;
+  nlohmann::json samples = nlohmann::json::array();
+  for (const navigation::LiveStep& s : run.steps) {
+    if (!s.sample) continue;
+    odometry.push_back({s.odometry.x, s.odometry.y});  // at the guided panoramas, as `heading` scores
+    guide_samples.push_back(*s.sample);
+    nlohmann::json j = SampleJson(*s.sample);
+    j["wall_s"] = s.wall_s;
+    if (s.lag_ms) j["lag_ms"] = *s.lag_ms;
+    samples.push_back(std::move(j));
+  }
+  const navigation::LoopTiming& t = run.timing;
+  return {{"map", info.map_path},
+          {"live", info.live_ini},
+          {"robot_plugin", info.robot_plugin},
+          {"robot_ini", info.robot_ini},
+          {"robot_section", info.robot_section},
+          {"recording", info.recording},
+          {"route", navigation::RouteText(info.route)},
+          {"mode", map::ViewModeName(info.mode)},
+          {"avoid", info.strategy},
+          {"scored", "the robot's odometry (no ground truth)"},
+          {"outcome", navigation::LiveOutcomeName(run.outcome)},
+          {"reason", run.reason},
+          {"arrived", run.outcome == navigation::LiveOutcome::kArrived},
+          {"nodes_reached", run.nodes_reached},
+          {"avoidance_manoeuvres", run.manoeuvres},
+          {"length_m", run.length_m},
+          {"bending_energy", navigation::BendingEnergy(odometry)},
+          {"duration_s", run.duration_s},
+          {"panoramas_received", info.panoramas_received},
+          {"panoramas_unreadable", info.panoramas_unreadable},
+          {"panoramas_used", run.panoramas_used},
+          {"lag_mean_ms", run.mean_lag_ms},
+          {"lag_max_ms", run.max_lag_ms},
+          {"control",
+           {{"period_s", info.control_period_s},
+            {"steps", t.steps},
+            {"mean_period_s", t.mean_period_s},
+            {"max_period_s", t.max_period_s},
+            {"rate_hz", t.mean_period_s > 0 ? 1.0 / t.mean_period_s : 0.0},
+            {"overruns", t.overruns},
+            {"stale_steps", t.stale_steps},
+            {"mean_step_ms", t.mean_step_ms},
+            {"max_step_ms", t.max_step_ms}}},
+          {"nodes", NodesJson(navigation::ScoreNodes(info.route, guide_samples, run.nodes_reached))},
+          {"samples", samples}};
+}
+
+std::string LiveRunText(const navigation::LiveNavigationRun& run, const LiveRunInfo& info) {
+  const navigation::LoopTiming& t = run.timing;
+  char line[512];
+  std::string out;
+  std::snprintf(line, sizeof(line), "route %s, %s views, %s avoidance, live: %s%s%s\n",
+                navigation::RouteText(info.route).c_str(), std::string(map::ViewModeName(info.mode)).c_str(),
+                info.strategy.c_str(), navigation::LiveOutcomeName(run.outcome), run.reason.empty() ? "" : " - ",
+                run.reason.c_str());
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "  %zu/%zu nodes, %.1f s, %.2f m by odometry, %d avoidance manoeuvre(s), %llu/%llu panoramas used, "
+                "lag mean %.0f ms, max %.0f ms\n",
+                run.nodes_reached, info.route.nodes.size(), run.duration_s, run.length_m, run.manoeuvres,
+                static_cast<unsigned long long>(run.panoramas_used),
+                static_cast<unsigned long long>(info.panoramas_received), run.mean_lag_ms, run.max_lag_ms);
+  out += line;
+  std::snprintf(line, sizeof(line),
+                "  control loop: %llu steps at %.1f Hz (period %.3f s, max %.3f s; target %.3f s), step mean %.1f ms, "
+                "max %.1f ms, %llu overrun(s), %llu stale step(s)\n",
+                static_cast<unsigned long long>(t.steps), t.mean_period_s > 0 ? 1.0 / t.mean_period_s : 0.0,
+                t.mean_period_s, t.max_period_s, info.control_period_s, t.mean_step_ms, t.max_step_ms,
+                static_cast<unsigned long long>(t.overruns), static_cast<unsigned long long>(t.stale_steps));
+  out += line;
+  if (info.panoramas_unreadable > 0) {
+    out += "  " + std::to_string(info.panoramas_unreadable) + " panorama(s) could not be loaded (skipped)\n";
+  }
+  return out;
+}
+
+std::string LiveStepLine(const navigation::LiveStep& step, const navigation::Route& route) {
+  std::string where = navigation::GuideStateName(step.state);
+  const navigation::GuideSample* s = step.sample ? &*step.sample : nullptr;
+  if (s && s->current && s->leg + 1 < route.nodes.size()) {
+    where += " " + std::to_string(route.nodes[s->leg]) + "->" + std::to_string(route.nodes[s->leg + 1]);
+  }
+  std::string out = "  " + FormatFixed(step.wall_s, 1) + " s  " + where + "  nodes " +
+                    std::to_string(step.nodes_reached) + "/" + std::to_string(route.nodes.size()) + "  yaw " +
+                    FormatFixed(vision::RadToDeg(step.odometry.yaw), 1) + " deg";
+  if (s && s->current) out += "  desired " + FormatFixed(vision::RadToDeg(s->desired_odom_rad), 1) + " deg";
+  out += "  speed " + FormatFixed(step.speed_mps, 2) + " m/s";
+  if (step.lag_ms) out += "  lag " + FormatFixed(*step.lag_ms, 0) + " ms";
+  if (step.avoiding) out += "  avoiding";
+  return out;
+}
+
 std::string HeadingCsv(const std::vector<navigation::GuideSample>& samples, const navigation::Route& route) {
   std::string csv =
       "stamp,state,leg,k,j,s_k,s_j,theta_k_deg,theta_j_deg,heading_status,w_k,theta_r_deg,correction_deg,"

@@ -1,6 +1,7 @@
 // `evermap places build | predict | localise | info`: spectral image feature
 // places (Krajník et al. §IV-B), the image modality beside `evermap
-// temporal`'s occupancy octrees. Wiring only.
+// temporal`'s occupancy octrees. build and localise read --rawlog FILE or
+// --live INI (source_arg.h). Wiring only.
 #include "places_command.h"
 
 #include <nlohmann/json.hpp>
@@ -65,7 +66,7 @@ void PrintPlace(const FeaturePlace& p, const PlaceImage* image) {
 
 // ---- build -----------------------------------------------------------------
 struct BuildArgs {
-  RawlogInput rawlog;
+  SourceInput input;
   std::string places, ini, output;
 };
 
@@ -75,8 +76,8 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
   FeaturePlaceBuilder builder(LoadPlaces(places_ini), cfg.places, cfg.frames);
   ProgressLine progress("places build", 0, ctx.ShowProgress(), "frames");
   uint64_t frames = 0, used = 0, verified = 0, merged = 0, joined = 0;
-  io::RawlogSource source = OpenRawlog(a.rawlog);
-  ReadImageFrames(source, cfg.frames, [&](const ImageFrame& f) {
+  InputSource source = OpenSource(a.input, ctx);
+  ReadImageFrames(source.get(), cfg.frames, [&](const ImageFrame& f) {
     const ImageFrameOutcome out = builder.Add(f);
     ++frames;
     if (out.place >= 0) {
@@ -88,8 +89,9 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
     progress.Update(frames);
   });
   progress.Finish();
+  source.EndOfInput(ctx);
   if (used == 0) {
-    throw DataError(a.rawlog.path + ": no image frame with odometry within place_radius_m of a place in " + a.places);
+    throw DataError(source.Name() + ": no image frame with odometry within place_radius_m of a place in " + a.places);
   }
   const FeaturePlaceFile file = builder.Finish();
   SaveFeaturePlaceFile(file.map, file.images, a.output);
@@ -144,7 +146,7 @@ void RunPredict(const PredictArgs& a) {
 // ---- localise --------------------------------------------------------------
 struct LocaliseArgs {
   std::string map;
-  RawlogInput rawlog;
+  SourceInput input;
   std::string ini, orders = "0..4", csv;
 };
 
@@ -158,17 +160,18 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   request.frames = cfg.frames;
   std::string csv = eval::LocalisationCsvHeader(eval::PlaceNames(map));
   ProgressLine progress("places localise", 0, ctx.ShowProgress(), "frames");
-  io::RawlogSource source = OpenRawlog(a.rawlog);
+  InputSource source = OpenSource(a.input, ctx);
   uint64_t scored = 0;
   const eval::TemporalLocalisationReport report =
-      eval::EvaluateFeatureLocalisation(source, map, request, [&](const eval::LocalisationTrial& t) {
+      eval::EvaluateFeatureLocalisation(source.get(), map, request, [&](const eval::LocalisationTrial& t) {
         if (t.order_index == 0) progress.Update(++scored);
         csv += eval::LocalisationCsvRow(t);
         if (ctx.verbose == 0 && ctx.quiet) return;
         std::cout << TrialLine(t, 0) << "\n";
       });
   progress.Finish();
-  if (report.frames == 0) throw DataError(a.rawlog.path + ": no image frames");
+  source.EndOfInput(ctx);
+  if (report.frames == 0) throw DataError(source.Name() + ": no image frames");
   PrintErrorRates(report);
   if (!a.csv.empty()) {
     WriteFileAtomically(a.csv, csv);
@@ -233,8 +236,7 @@ void AddPlacesCommands(CLI::App& root, AppContext& ctx) {
 
   auto build_args = std::make_shared<BuildArgs>();
   auto* build = group->add_subcommand("build", "Build spectral feature places (.evpl) from a rawlog");
-  AddRawlogInput(*build, build_args->rawlog, "Input rawlog (RGB-D frames with an RGB image, odometry)");
-  ctx.Reads(build->get_option("--rawlog"));
+  AddSourceInput(*build, build_args->input, "Input rawlog (RGB-D frames with an RGB image, odometry)", ctx);
   ctx.Reads(build->add_option("--places", build_args->places, "Places INI (one section per place: x_m, y_m, yaw_deg)")
                 ->required()
                 ->type_name("FILE"));
@@ -256,8 +258,7 @@ void AddPlacesCommands(CLI::App& root, AppContext& ctx) {
   auto loc_args = std::make_shared<LocaliseArgs>();
   auto* loc = group->add_subcommand("localise", "Recognise the place of every image by predicted features");
   ctx.Reads(loc->add_option("--map", loc_args->map, "Feature places (.evpl)")->required()->type_name("FILE"));
-  AddRawlogInput(*loc, loc_args->rawlog, "Rawlog to localise");
-  ctx.Reads(loc->get_option("--rawlog"));
+  AddSourceInput(*loc, loc_args->input, "Rawlog to localise", ctx);
   loc->add_option("--order", loc_args->orders, "Orders to compare: 0..4, 2 or 0,2,4")->capture_default_str();
   ctx.Reads(AddIniOption(*loc, loc_args->ini, "[places_*] run-time sections, e.g. ini/places_features.ini"));
   ctx.Writes(loc->add_option("--csv", loc_args->csv, "Write per-frame results as CSV")->type_name("FILE"));

@@ -22,8 +22,28 @@ struct RecordArgs {
   int days = 1;
   std::string ini;
   std::string output;
+  std::string images = "embedded";
+  std::string image_format;
+  int jpeg_quality = 0;  // 0: the rig's jpeg_quality
+  int gzip = 0;
   bool json = false;
 };
+
+// The writer's options from the flags; UsageError for flags that do not
+// apply (an image format with embedded images).
+io::RawlogWriterOptions WriterOptions(const RecordArgs& a, const sim::RigOptions& rig) {
+  io::RawlogWriterOptions o;
+  o.images = *io::ParseImageStorage(a.images);  // checked by CLI11
+  if (o.images == io::ImageStorage::kEmbedded && (!a.image_format.empty() || a.jpeg_quality != 0)) {
+    throw UsageError("--image-format and --jpeg-quality apply to --images external (embedded colour images are "
+                     "JPEG at the rig's jpeg_quality, as MRPT serialises them)");
+  }
+  if (!a.image_format.empty()) o.image_format = *io::ParseExternalImageFormat(a.image_format);
+  o.jpeg_quality = a.jpeg_quality != 0 ? a.jpeg_quality : rig.panorama.jpeg_quality;
+  o.gzip_level = a.gzip;
+  if (auto e = o.Validate()) throw UsageError("sim record: " + *e);
+  return o;
+}
 
 void RunRecord(const RecordArgs& a, AppContext& ctx) {
   const auto scenario = sim::ParseScenario(a.scenario);
@@ -33,7 +53,7 @@ void RunRecord(const RecordArgs& a, AppContext& ctx) {
   const sim::RecordRequest request{*scenario, ParseIsoUtc(a.start), a.days};
 
   const auto wall_start = std::chrono::steady_clock::now();
-  io::RawlogWriter writer(a.output);
+  io::RawlogWriter writer(a.output, WriterOptions(a, config.rig));
   RawlogSink sink(writer);
   ProgressLine progress("sim record", 1000, ctx.ShowProgress(), "permille");
   const sim::RecordSummary summary = sim::Record(world, config.rig, config.record, request, sink,
@@ -61,6 +81,11 @@ void RunRecord(const RecordArgs& a, AppContext& ctx) {
                       {"bytes", writer.bytes_written()},
                       {"collisions", collisions},
                       {"wall_s", wall_s}};
+  if (!writer.images_dir().empty()) {
+    j["images_dir"] = writer.images_dir();
+    j["image_files"] = writer.image_files();
+    j["image_bytes"] = writer.image_bytes();
+  }
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -69,6 +94,12 @@ void RunRecord(const RecordArgs& a, AppContext& ctx) {
                   static_cast<unsigned long long>(summary.observations), writer.bytes_written() / 1e6,
                   FormatIsoUtc(summary.first).c_str(), FormatIsoUtc(summary.last).c_str(), wall_s);
     std::cout << line;
+    if (!writer.images_dir().empty()) {
+      std::snprintf(line, sizeof(line), "  images: %llu files, %.1f MB in %s\n",
+                    static_cast<unsigned long long>(writer.image_files()), writer.image_bytes() / 1e6,
+                    writer.images_dir().c_str());
+      std::cout << line;
+    }
     for (const auto& [label, count] : summary.observations_by_label) {
       std::cout << "  " << label << ": " << count << "\n";
     }
@@ -102,6 +133,22 @@ void AddSimRecordCommand(CLI::App& sim, AppContext& ctx) {
   cmd->add_option("--days", args->days, "Days to record (route, patrol)")->capture_default_str();
   ctx.Reads(AddIniOption(*cmd, args->ini, "[sim_*] sections; default: built-in values as in ini/sim.ini"));
   ctx.Writes(AddOutputOption(*cmd, args->output, "Rawlog to write", true));
+  cmd->add_option("--images", args->images,
+                  "embedded (in the rawlog) or external (image files in <rawlog stem>_Images beside it, as "
+                  "rawlog-grabber stores them; never replaces an existing rawlog or images folder)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"embedded", "external"}));
+  cmd->add_option("--image-format", args->image_format, "External image files: png (default, lossless) or jpg")
+      ->check(CLI::IsMember({"png", "jpg"}));
+  cmd->add_option("--jpeg-quality", args->jpeg_quality,
+                  "External jpg quality 1..100 (default: the rig's jpeg_quality, so the files hold the JPEG an "
+                  "embedded image would)")
+      ->check(CLI::Range(1, 100))
+      ->type_name("Q");
+  cmd->add_option("--gzip", args->gzip, "gzip level of the rawlog, 0 (plain) .. 9")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 9))
+      ->type_name("LEVEL");
   AddJsonFlag(*cmd, args->json);
   cmd->callback([args, &ctx] { RunRecord(*args, ctx); });
 }

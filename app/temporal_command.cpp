@@ -1,5 +1,7 @@
 // `evermap temporal build | predict | localise | info`: spectral occupancy
-// octrees of the places of a site (modules/temporal).
+// octrees of the places of a site (modules/temporal). build and localise read
+// --rawlog FILE or --live INI (source_arg.h: a signal ends a live input and
+// the command finishes with what it received).
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -44,7 +46,7 @@ void PrintMemory(const PlaceMap& p) {
 
 // ---- build -----------------------------------------------------------------
 struct BuildArgs {
-  RawlogInput rawlog;
+  SourceInput input;
   std::string places, ini, output, sensor;
 };
 
@@ -56,8 +58,8 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
   uint64_t frames = 0, used = 0, registered = 0;
   RangeFrameOptions ro;
   ro.range_image_decimation = cfg.octree.range_image_decimation;
-  io::RawlogSource source = OpenRawlog(a.rawlog);
-  ReadRangeFrames(source, ro, [&](const RangeFrame& f) {
+  InputSource source = OpenSource(a.input, ctx);
+  ReadRangeFrames(source.get(), ro, [&](const RangeFrame& f) {
     if (!a.sensor.empty() && f.sensor_label != a.sensor) return;
     const FrameOutcome out = builder.Add(f);
     ++frames;
@@ -66,8 +68,9 @@ void RunBuild(const BuildArgs& a, AppContext& ctx) {
     progress.Update(frames);
   });
   progress.Finish();
+  source.EndOfInput(ctx);
   if (used == 0) {
-    throw DataError(a.rawlog.path + ": no range frame with odometry within place_radius_m of a place in " + a.places);
+    throw DataError(source.Name() + ": no range frame with odometry within place_radius_m of a place in " + a.places);
   }
   const TemporalMap map = builder.Finish();
   SaveTemporalMap(map, a.output);
@@ -125,7 +128,7 @@ void RunPredict(const PredictArgs& a) {
 // ---- localise --------------------------------------------------------------
 struct LocaliseArgs {
   std::string map;
-  RawlogInput rawlog;
+  SourceInput input;
   std::string ini, orders = "0..4", csv, sensor;
 };
 
@@ -140,17 +143,18 @@ void RunLocalise(const LocaliseArgs& a, AppContext& ctx) {
   request.orders = orders;
   request.sensor = a.sensor;
   request.frames.range_image_decimation = map.octree.range_image_decimation;
-  io::RawlogSource source = OpenRawlog(a.rawlog);
+  InputSource source = OpenSource(a.input, ctx);
   uint64_t scored = 0;
   const eval::TemporalLocalisationReport report =
-      eval::EvaluateTemporalLocalisation(source, map, localiser, request, [&](const eval::LocalisationTrial& t) {
+      eval::EvaluateTemporalLocalisation(source.get(), map, localiser, request, [&](const eval::LocalisationTrial& t) {
         if (t.order_index == 0) progress.Update(++scored);
         csv += eval::LocalisationCsvRow(t);
         if (ctx.verbose == 0 && ctx.quiet) return;
         std::cout << TrialLine(t, 3) << "\n";
       });
   progress.Finish();
-  if (report.frames == 0) throw DataError(a.rawlog.path + ": no range frames");
+  source.EndOfInput(ctx);
+  if (report.frames == 0) throw DataError(source.Name() + ": no range frames");
   PrintErrorRates(report);
   if (!a.csv.empty()) {
     WriteFileAtomically(a.csv, csv);
@@ -183,8 +187,7 @@ void AddTemporalCommands(CLI::App& root, AppContext& ctx) {
 
   auto build_args = std::make_shared<BuildArgs>();
   auto* build = group->add_subcommand("build", "Build a temporal map (.evtm) from a rawlog");
-  AddRawlogInput(*build, build_args->rawlog, "Input rawlog (RGB-D or 2D scans with odometry)");
-  ctx.Reads(build->get_option("--rawlog"));
+  AddSourceInput(*build, build_args->input, "Input rawlog (RGB-D or 2D scans with odometry)", ctx);
   ctx.Reads(build->add_option("--places", build_args->places, "Places INI (one section per place: x_m, y_m, yaw_deg)")
       ->required()->type_name("FILE"));
   ctx.Reads(AddIniOption(*build, build_args->ini, "[temporal_octree] / [temporal_registration], e.g. ini/temporal.ini"));
@@ -211,8 +214,7 @@ void AddTemporalCommands(CLI::App& root, AppContext& ctx) {
   auto loc_args = std::make_shared<LocaliseArgs>();
   auto* loc = group->add_subcommand("localise", "Recognise the place of every frame by occupancy (Hamming)");
   ctx.Reads(loc->add_option("--map", loc_args->map, "Temporal map (.evtm)")->required()->type_name("FILE"));
-  AddRawlogInput(*loc, loc_args->rawlog, "Rawlog to localise");
-  ctx.Reads(loc->get_option("--rawlog"));
+  AddSourceInput(*loc, loc_args->input, "Rawlog to localise", ctx);
   loc->add_option("--order", loc_args->orders, "Orders to compare: 0..4, 2 or 0,2,4")->capture_default_str();
   ctx.Reads(AddIniOption(*loc, loc_args->ini, "[temporal_registration] / [temporal_localisation], e.g. ini/temporal.ini"));
   loc->add_option("--sensor", loc_args->sensor, "Use only frames of this sensor label");

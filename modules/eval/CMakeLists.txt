@@ -13,8 +13,10 @@ evermap_add_module(eval
     src/feature_localisation.cpp
     src/order_evaluation.cpp
     src/place_labels.cpp
+    src/recorded_patrol.cpp
     src/run_capture.cpp
     src/sim_navigation.cpp
+    src/table1_checkpoint.cpp
     src/table1_experiment.cpp
     src/table1_report.cpp
     src/taught_path.cpp

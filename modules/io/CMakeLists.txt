@@ -3,9 +3,12 @@ evermap_add_module(io
     src/byte_source.cpp
     src/entry_codec.cpp
     src/entry_decoder.cpp
+    src/external_images.cpp
+    src/images_directory.cpp
     src/live_config.cpp
     src/live_driver.cpp
     src/live_merger.cpp
+    src/live_panorama_source.cpp
     src/live_recorder.cpp
     src/live_source.cpp
     src/live_stop_signal.cpp

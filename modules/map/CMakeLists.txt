@@ -21,6 +21,7 @@ set(EVERMAP_MAP_STORE_SOURCES
 # Pipelines: keyframes from a source, teach, daily update, localisation.
 set(EVERMAP_MAP_PIPELINE_SOURCES
   src/daily_update.cpp
+  src/daily_update_stream.cpp
   src/keyframe_reader.cpp
   src/localiser.cpp
   src/map_options.cpp

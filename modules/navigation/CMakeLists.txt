@@ -5,12 +5,14 @@
 # Never depends on sim or app, never reads ground truth.
 evermap_add_module(navigation
   SOURCES
+    src/live_navigation.cpp
     src/navigation_config.cpp
     src/node_measurement.cpp
     src/paper_avoidance.cpp
     src/ptg_avoidance.cpp
     src/ptg_avoidance_options.cpp
     src/ptg_navigator_config.cpp
+    src/robot_plugin.cpp
     src/robot_link.cpp
     src/route.cpp
     src/route_guide.cpp
@@ -30,4 +32,5 @@ evermap_add_module(navigation
     mrpt::maps
     mrpt::nav
     mrpt::obs
+    ${CMAKE_DL_LIBS}
 )

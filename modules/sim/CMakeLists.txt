@@ -58,11 +58,23 @@ set(EVERMAP_SIM_ROBOT_SOURCES
   src/sim_source.cpp
 )
 
+# The simulator as an MRPT driver and the shared simulation behind the
+# simulated robot base (sim_sensor.h, shared_simulation.h).
+set(EVERMAP_SIM_LIVE_SOURCES
+  src/shared_simulation.cpp
+  src/shared_simulation_host.cpp
+  src/shared_simulation_robot.cpp
+  src/sim_sensor.cpp
+  src/sim_sensor_options.cpp
+  src/sim_sensor_stream.cpp
+)
+
 evermap_add_module(sim
   SOURCES
     ${EVERMAP_SIM_WORLD_SOURCES}
     ${EVERMAP_SIM_RENDER_SOURCES}
     ${EVERMAP_SIM_ROBOT_SOURCES}
+    ${EVERMAP_SIM_LIVE_SOURCES}
   PUBLIC_DEPS
     evermap::core
     evermap::io
@@ -78,4 +90,15 @@ evermap_add_module(sim
     mrpt::kinematics
     mrpt::maps
     mrpt::img
+    mrpt::hwdrivers
 )
+
+# One registry of shared simulations per process: plugins loaded into a
+# program (plugins/sim_base) find it through these two C functions of the
+# program's own evermap_sim (shared_simulation_host.h), so every executable
+# linking evermap_sim keeps and exports them.
+foreach(_evermap_host_symbol evermap_sim_host_create_robot evermap_sim_host_destroy_robot)
+  target_link_options(evermap_sim INTERFACE
+    "LINKER:--undefined=${_evermap_host_symbol}"
+    "LINKER:--export-dynamic-symbol=${_evermap_host_symbol}")
+endforeach()

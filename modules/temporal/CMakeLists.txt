@@ -11,6 +11,7 @@ evermap_add_module(temporal
     src/place_image.cpp
     src/place_map.cpp
     src/place_measures.cpp
+    src/place_score.cpp
     src/range_frames.cpp
     src/registration.cpp
     src/spectral_octree.cpp

@@ -93,12 +93,14 @@ std::vector<std::filesystem::path> ShippedIniFiles() {
     // (FeaturePlaceOptions.ShippedIniLoadsStrictly in tests/temporal);
     // live*.ini, rawlog-grabber files whose sensor sections only MRPT's
     // drivers can check, by `evermap live` (LiveCli.ShippedExampleIniRuns in
-    // tests/e2e).
+    // tests/e2e); sim_robot.ini, the simulator's robot-base plugin section,
+    // by sim::SharedRobotOptions (SharedSimulation tests in tests/sim).
     if (e.path().parent_path().filename() == "worlds") continue;
     if (e.path().filename() == "places_features.ini") continue;
     if (e.path().filename().string().rfind("live", 0) == 0) continue;
     if (e.path().filename() == "places.ini") continue;
     if (e.path().filename() == "navigation.ini") continue;
+    if (e.path().filename() == "sim_robot.ini") continue;
     if (e.path().extension() == ".ini") files.push_back(e.path());
   }
   return files;

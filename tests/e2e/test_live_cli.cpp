@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "live_fixtures.h"
 #include "evermap/map/hybrid_map.h"
 #include "evermap/map/map_bundle.h"
 #include "evermap/sim/environment.h"
@@ -35,30 +36,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kTurnRad = 40.0 * 3.14159265358979323846 / 180.0;
-
-std::vector<fs::path> Rawlogs(const fs::path& dir) {
-  std::vector<fs::path> out;
-  if (!fs::is_directory(dir)) return out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().extension() == ".rawlog") out.push_back(e.path());
-  }
-  return out;
-}
-
-std::vector<nlohmann::json> JsonLines(const fs::path& path) {
-  std::vector<nlohmann::json> out;
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-  }
-  return out;
-}
-
-// Complete lines so far (the file is being written).
-size_t CountLines(const fs::path& path) {
-  std::ifstream in(path);
-  return static_cast<size_t>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
-}
 
 class LiveCli : public ::testing::Test {
  protected:
@@ -156,7 +133,7 @@ TEST_F(LiveCli, EveryPanoramaLocalisedToItsNodeAndRecorded) {
   }
 
   // The recording: <prefix>_<date>.rawlog with the images beside it.
-  const auto recorded = Rawlogs(run);
+  const auto recorded = RawlogsIn(run);
   ASSERT_EQ(recorded.size(), 1u);
   EXPECT_EQ(recorded[0].filename().string().rfind("office_", 0), 0u);
   const fs::path images = run / (recorded[0].stem().string() + "_Images");
@@ -202,7 +179,7 @@ TEST_F(LiveCli, RawlogCameraGivesTheResultsOfOfflineLocalise) {
     EXPECT_EQ(results[i]["best_node"], expected[i]["best_node"]);
     EXPECT_EQ(results[i]["similarity"], expected[i]["similarity"]);
   }
-  const auto recorded = Rawlogs(run);
+  const auto recorded = RawlogsIn(run);
   ASSERT_EQ(recorded.size(), 1u);
   const auto info = Evermap("rawlog info " + ShellQuote(recorded[0].string()) + " --json");
   ASSERT_EQ(info.exit_code, 0) << info.err;
@@ -228,7 +205,7 @@ TEST_F(LiveCli, SignalsStopCleanlyWithAValidRecording) {
     EXPECT_EQ(p.Wait(), code) << p.Out() << p.Err();
     EXPECT_NE(p.Err().find(text), std::string::npos) << p.Err();
     EXPECT_NE(p.Out().find("recorded "), std::string::npos) << p.Out();
-    const auto recorded = Rawlogs(run);
+    const auto recorded = RawlogsIn(run);
     ASSERT_EQ(recorded.size(), 1u);
     const auto info = Evermap("rawlog info " + ShellQuote(recorded[0].string()) + " --json");
     ASSERT_EQ(info.exit_code, 0) << info.err;
@@ -258,7 +235,7 @@ TEST_F(LiveCli, UnknownDriverAndUnknownKeyAreClearErrors) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("[PANO_CAMERA] left_filename_format: not a key of driver CCameraSensor"), std::string::npos)
       << r.err;
-  EXPECT_TRUE(Rawlogs(run / "key").empty());  // nothing recorded for a bad configuration
+  EXPECT_TRUE(RawlogsIn(run / "key").empty());  // nothing recorded for a bad configuration
 
   // A camera over a missing folder delivers nothing: exit 1, no empty rawlog.
   const fs::path missing = WriteIni(run / "missing", 9);
@@ -276,7 +253,7 @@ TEST_F(LiveCli, UnknownDriverAndUnknownKeyAreClearErrors) {
                        "images from directory"),
             std::string::npos)
       << r.err;
-  EXPECT_TRUE(Rawlogs(run / "missing").empty());
+  EXPECT_TRUE(RawlogsIn(run / "missing").empty());
 
   r = EvermapWithoutLeakCheck(LiveArgs(WriteIni(run / "mode", 9)) + " --mode dance");
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -294,8 +271,8 @@ TEST_F(LiveCli, ShippedExampleIniRuns) {
                             " --record recordings");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("10 / 10 panoramas localised"), std::string::npos) << r.out;
-  EXPECT_TRUE(Rawlogs(run).empty());  // --record moves it from rawlog_prefix's folder
-  const auto recorded = Rawlogs(run / "recordings");
+  EXPECT_TRUE(RawlogsIn(run).empty());  // --record moves it from rawlog_prefix's folder
+  const auto recorded = RawlogsIn(run / "recordings");
   ASSERT_EQ(recorded.size(), 1u);
   EXPECT_EQ(recorded[0].filename().string().rfind("evermap_live_", 0), 0u);
 }

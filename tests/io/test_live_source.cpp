@@ -3,7 +3,6 @@
 // (io/live_source.h, live_merger.h). Rates are high so the runs are short;
 // nothing asserts timing.
 #include <gtest/gtest.h>
-
 #include <mrpt/img/CImage.h>
 #include <mrpt/obs/CObservation.h>
 #include <mrpt/obs/CObservationImage.h>
@@ -21,41 +20,17 @@
 #include "evermap/io/live_merger.h"
 #include "evermap/io/live_source.h"
 #include "evermap/io/rawlog_reader.h"
+#include "live_test_inputs.h"
 #include "test_files.h"
 
 namespace evermap::io {
 namespace {
 
+using evermap::testing::ImageDirCameraSection;
 using evermap::testing::TempDir;
+using testing::TestLiveConfig;
+using testing::WriteIndexedImages;
 namespace fs = std::filesystem;
-
-// `n` small grey images img_0000.png ... whose first pixel is the index.
-void WriteImages(const fs::path& dir, int n) {
-  fs::create_directories(dir);
-  for (int i = 0; i < n; ++i) {
-    mrpt::img::CImage image(32, 16, mrpt::img::CH_GRAY);
-    for (unsigned y = 0; y < 16; ++y) {
-      uint8_t* row = image.ptrLine<uint8_t>(y);
-      for (unsigned x = 0; x < 32; ++x) row[x] = static_cast<uint8_t>(x == 0 && y == 0 ? i : 100 + x);
-    }
-    char name[32];
-    std::snprintf(name, sizeof name, "img_%04d.png", i);
-    ASSERT_TRUE(image.saveToFile((dir / name).string()));
-  }
-}
-
-std::string CameraSection(const std::string& name, const std::string& label, const fs::path& dir, int n,
-                          double rate_hz = 50) {
-  return "[" + name + "]\ndriver = CCameraSensor\nprocess_rate = " + std::to_string(rate_hz) +
-         "\nsensorLabel = " + label + "\ngrabber_type = image_dir\nimage_dir_url = " + dir.string() +
-         "\nleft_format = img_%04d.png\nstart_index = 0\nend_index = " + std::to_string(n - 1) + "\n";
-}
-
-LiveConfig Config(const TempDir& tmp, const std::string& sensors) {
-  const std::string text = "[global]\nrawlog_prefix = " + (tmp.path() / "run").string() +
-                           "\ntime_between_launches = 0\nreorder_window_ms = 50\n" + sensors;
-  return LiveConfig::FromIni(config::IniFile::FromString(text, "live.ini"));
-}
 
 struct Seen {
   std::vector<std::string> labels;
@@ -85,11 +60,12 @@ Seen ReadBack(const std::string& path) {
 
 TEST(LiveSource, ImageDirCameraStreamsRecordsAndEnds) {
   TempDir tmp;
-  WriteImages(tmp / "images", 6);
+  WriteIndexedImages(tmp / "images", 6);
   std::vector<LiveEvent> events;
   LiveSourceOptions options;
   options.report = [&](const LiveEvent& e) { events.push_back(e); };
-  LiveSource source(Config(tmp, CameraSection("CAM", "PANO", tmp / "images", 6)), options);
+  LiveSource source(
+      TestLiveConfig(tmp, ImageDirCameraSection("CAM", "PANO", tmp / "images", 6, 50)), options);
 
   // rawlog-grabber's names, decided at construction.
   const std::string rawlog = source.recording().rawlog;
@@ -98,7 +74,8 @@ TEST(LiveSource, ImageDirCameraStreamsRecordsAndEnds) {
   const std::string form = "run_0000-00-00_00h00m00s.rawlog";
   bool matches = name.size() == form.size();
   for (size_t i = 0; matches && i < form.size(); ++i) {
-    matches = form[i] == '0' ? std::isdigit(static_cast<unsigned char>(name[i])) != 0 : name[i] == form[i];
+    matches = form[i] == '0' ? std::isdigit(static_cast<unsigned char>(name[i])) != 0
+                             : name[i] == form[i];
   }
   EXPECT_TRUE(matches) << rawlog;
   EXPECT_EQ(fs::path(source.recording().images_dir).filename().string(),
@@ -142,21 +119,23 @@ TEST(LiveSource, ImageDirCameraStreamsRecordsAndEnds) {
   EXPECT_EQ(back.stamps, seen.stamps);
   ASSERT_TRUE(fs::is_directory(source.recording().images_dir));
   size_t files = 0;
-  for (const auto& e : fs::directory_iterator(source.recording().images_dir)) files += e.is_regular_file();
+  for (const auto& e : fs::directory_iterator(source.recording().images_dir))
+    files += e.is_regular_file();
   EXPECT_EQ(files, 6u);
 }
 
 TEST(LiveSource, TwoSensorsMergeInTimeOrderAndOneFailingDoesNotStopTheOther) {
   TempDir tmp;
-  WriteImages(tmp / "a", 5);
-  WriteImages(tmp / "b", 4);
+  WriteIndexedImages(tmp / "a", 5);
+  WriteIndexedImages(tmp / "b", 4);
   std::vector<LiveEvent> events;
   LiveSourceOptions options;
   options.report = [&](const LiveEvent& e) { events.push_back(e); };
-  LiveSource source(Config(tmp, CameraSection("A", "CAM_A", tmp / "a", 5) +
-                                    CameraSection("B", "CAM_B", tmp / "b", 4, 40) +
-                                    CameraSection("BROKEN", "CAM_X", tmp / "missing", 3)),
-                    options);
+  LiveSource source(
+      TestLiveConfig(tmp, ImageDirCameraSection("A", "CAM_A", tmp / "a", 5, 50) +
+                              ImageDirCameraSection("B", "CAM_B", tmp / "b", 4, 40) +
+                              ImageDirCameraSection("BROKEN", "CAM_X", tmp / "missing", 3, 50)),
+      options);
   const Seen seen = RunAll(source);
   EXPECT_EQ(std::count(seen.labels.begin(), seen.labels.end(), "CAM_A"), 5);
   EXPECT_EQ(std::count(seen.labels.begin(), seen.labels.end(), "CAM_B"), 4);
@@ -183,20 +162,23 @@ TEST(LiveSource, ASensorThatStopsDeliveringIsReportedAndResumes) {
   // 100 Hz with grab_decimation = 150: one frame kept out of 150, so the
   // sensor runs but delivers nothing for 1.5 s (more than its 1 s limit).
   TempDir tmp;
-  WriteImages(tmp / "images", 300);
+  WriteIndexedImages(tmp / "images", 300);
   std::vector<LiveEvent> events;
   LiveSourceOptions options;
   options.report = [&](const LiveEvent& e) { events.push_back(e); };
-  LiveSource source(Config(tmp, CameraSection("SLOW", "PANO", tmp / "images", 300, 100) + "grab_decimation = 150\n"),
-                    options);
+  LiveSource source(
+      TestLiveConfig(tmp, ImageDirCameraSection("SLOW", "PANO", tmp / "images", 300, 100) +
+                              "grab_decimation = 150\n"),
+      options);
   const Seen seen = RunAll(source);
   EXPECT_EQ(seen.labels.size(), 2u);
   int stalled = 0, resumed = 0;
   for (const LiveEvent& e : events) {
     if (e.kind == LiveEvent::Kind::kStalled) {
       ++stalled;
-      EXPECT_NE(e.text.find("sensor [SLOW] (CCameraSensor, label PANO) has delivered nothing since "),
-                std::string::npos)
+      EXPECT_NE(
+          e.text.find("sensor [SLOW] (CCameraSensor, label PANO) has delivered nothing since "),
+          std::string::npos)
           << e.text;
     }
     resumed += e.kind == LiveEvent::Kind::kResumed;
@@ -207,11 +189,12 @@ TEST(LiveSource, ASensorThatStopsDeliveringIsReportedAndResumes) {
 
 TEST(LiveSource, StopClosesTheSensorsAndLeavesAValidRawlog) {
   TempDir tmp;
-  WriteImages(tmp / "images", 200);
+  WriteIndexedImages(tmp / "images", 200);
   LiveSourceOptions options;
   size_t delivered = 0;
   options.stop_requested = [&] { return delivered >= 3; };
-  LiveSource source(Config(tmp, CameraSection("CAM", "PANO", tmp / "images", 200, 20)), options);
+  LiveSource source(
+      TestLiveConfig(tmp, ImageDirCameraSection("CAM", "PANO", tmp / "images", 200, 20)), options);
   source.Run([&](const SourceItem&) { ++delivered; });
   const LiveRunStats stats = source.stats();
   EXPECT_TRUE(stats.stopped);
@@ -225,8 +208,9 @@ TEST(LiveSource, StopClosesTheSensorsAndLeavesAValidRawlog) {
 
 TEST(LiveSource, VisitorExceptionStopsEverythingAndKeepsTheRecording) {
   TempDir tmp;
-  WriteImages(tmp / "images", 100);
-  LiveSource source(Config(tmp, CameraSection("CAM", "PANO", tmp / "images", 100, 20)), {});
+  WriteIndexedImages(tmp / "images", 100);
+  LiveSource source(
+      TestLiveConfig(tmp, ImageDirCameraSection("CAM", "PANO", tmp / "images", 100, 20)), {});
   EXPECT_THROW(source.Run([](const SourceItem&) { throw DataError("visitor failed"); }), DataError);
   EXPECT_GE(ReadBack(source.recording().rawlog).labels.size(), 1u);
 }
@@ -234,7 +218,7 @@ TEST(LiveSource, VisitorExceptionStopsEverythingAndKeepsTheRecording) {
 TEST(LiveSource, UnknownDriverNamesTheSectionAndTheRegisteredClasses) {
   TempDir tmp;
   const std::string e = evermap::testing::ConfigErrorOf([&] {
-    LiveSource(Config(tmp, "[LIDAR]\ndriver = CCameraSensr\nprocess_rate = 5\n"), {});
+    LiveSource(TestLiveConfig(tmp, "[LIDAR]\ndriver = CCameraSensr\nprocess_rate = 5\n"), {});
   });
   EXPECT_NE(e.find("live.ini [LIDAR] driver = \"CCameraSensr\": no such mrpt::hwdrivers class"),
             std::string::npos)
@@ -251,36 +235,49 @@ TEST(LiveSource, UnknownDriverKeyIsAnError) {
   TempDir tmp;
   // left_filename_format is what CCameraSensor.h documents; 2.5.8 reads left_format.
   const std::string e = evermap::testing::ConfigErrorOf([&] {
-    LiveSource(Config(tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 5\ngrabber_type = image_dir\n"
-                           "left_filename_format = x_%04d.png\n"),
-               {});
+    LiveSource(
+        TestLiveConfig(tmp,
+                       "[CAM]\ndriver = CCameraSensor\nprocess_rate = 5\ngrabber_type = image_dir\n"
+                       "left_filename_format = x_%04d.png\n"),
+        {});
   });
-  EXPECT_NE(e.find("live.ini [CAM] left_filename_format: not a key of driver CCameraSensor"), std::string::npos)
+  EXPECT_NE(e.find("live.ini [CAM] left_filename_format: not a key of driver CCameraSensor"),
+            std::string::npos)
       << e;
   const std::string typo = evermap::testing::ConfigErrorOf([&] {
-    LiveSource(Config(tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 5\ngraber_type = image_dir\n"), {});
+    LiveSource(
+        TestLiveConfig(
+            tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 5\ngraber_type = image_dir\n"),
+        {});
   });
   EXPECT_NE(typo.find("did you mean grabber_type?"), std::string::npos) << typo;
 }
 
 TEST(LiveSource, CommonKeysAreChecked) {
   TempDir tmp;
-  std::string e = evermap::testing::ConfigErrorOf(
-      [&] { LiveSource(Config(tmp, "[CAM]\ndriver = CCameraSensor\ngrabber_type = image_dir\n"), {}); });
+  std::string e = evermap::testing::ConfigErrorOf([&] {
+    LiveSource(TestLiveConfig(tmp, "[CAM]\ndriver = CCameraSensor\ngrabber_type = image_dir\n"),
+               {});
+  });
   EXPECT_NE(e.find("live.ini [CAM]: missing required key process_rate"), std::string::npos) << e;
-  e = evermap::testing::ConfigErrorOf(
-      [&] { LiveSource(Config(tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 2Hz\n"), {}); });
-  EXPECT_NE(e.find("live.ini [CAM] process_rate = \"2Hz\": expected a number > 0"), std::string::npos) << e;
-  e = evermap::testing::ConfigErrorOf(
-      [&] { LiveSource(Config(tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 0\n"), {}); });
+  e = evermap::testing::ConfigErrorOf([&] {
+    LiveSource(TestLiveConfig(tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 2Hz\n"), {});
+  });
+  EXPECT_NE(e.find("live.ini [CAM] process_rate = \"2Hz\": expected a number > 0"),
+            std::string::npos)
+      << e;
+  e = evermap::testing::ConfigErrorOf([&] {
+    LiveSource(TestLiveConfig(tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 0\n"), {});
+  });
   EXPECT_NE(e.find("process_rate = \"0\""), std::string::npos) << e;
 }
 
 TEST(LiveSource, IgnoredSectionKeysMustBeReadByADriver) {
   TempDir tmp;
   const std::string e = evermap::testing::ConfigErrorOf([&] {
-    LiveSource(Config(tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 5\n"
-                           "[NOTES]\nrawlog-grabber-ignore = true\nanything = 1\n"),
+    LiveSource(TestLiveConfig(tmp,
+                              "[CAM]\ndriver = CCameraSensor\nprocess_rate = 5\n"
+                              "[NOTES]\nrawlog-grabber-ignore = true\nanything = 1\n"),
                {});
   });
   EXPECT_NE(e.find("live.ini [NOTES] anything: no driver reads this key"), std::string::npos) << e;
@@ -288,14 +285,19 @@ TEST(LiveSource, IgnoredSectionKeysMustBeReadByADriver) {
 
 TEST(LiveSource, AnExistingRecordingIsNeverOverwritten) {
   TempDir tmp;
-  const LiveConfig config = Config(tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 5\n");
+  const LiveConfig config =
+      TestLiveConfig(tmp, "[CAM]\ndriver = CCameraSensor\nprocess_rate = 5\n");
   // The names of this second and the next few (the construction takes ms).
   const std::time_t t0 = std::time(nullptr);
   for (int k = 0; k < 5; ++k) {
-    evermap::testing::WriteBytes(RawlogGrabberPaths(config.global.rawlog_prefix, "", t0 + k).rawlog, {1, 2, 3});
+    evermap::testing::WriteBytes(RawlogGrabberPaths(config.global.rawlog_prefix, "", t0 + k).rawlog,
+                                 {1, 2, 3});
   }
   EXPECT_THROW(LiveSource(config, {}), IoError);
-  EXPECT_EQ(evermap::testing::ReadBytes(RawlogGrabberPaths(config.global.rawlog_prefix, "", t0).rawlog).size(), 3u);
+  EXPECT_EQ(
+      evermap::testing::ReadBytes(RawlogGrabberPaths(config.global.rawlog_prefix, "", t0).rawlog)
+          .size(),
+      3u);
 }
 
 TEST(LiveSource, ShippedIniConfiguresItsDrivers) {
@@ -304,6 +306,10 @@ TEST(LiveSource, ShippedIniConfiguresItsDrivers) {
   for (const auto& e : fs::directory_iterator(evermap::testing::SourceDir() / "ini")) {
     const std::string name = e.path().filename().string();
     if (name.rfind("live", 0) != 0 || e.path().extension() != ".ini") continue;
+    // live_sim.ini drives the simulator's CEvermapSimSensor, which only
+    // programs linking evermap_sim register; test_sim_live checks it the same
+    // way (SimSensor tests in tests/sim).
+    if (name == "live_sim.ini") continue;
     SCOPED_TRACE(name);
     const LiveConfig config = LiveConfig::Load(e.path().string());
     EXPECT_GE(config.SensorCount(), 1u);

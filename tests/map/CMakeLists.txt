@@ -31,3 +31,10 @@ evermap_add_test(map_store
   LABELS map)
 # The history tests in test_map_bundle.cpp encode old formats with the codec.
 target_include_directories(test_map_store PRIVATE ${PROJECT_SOURCE_DIR}/modules/map/src)
+
+# The daily update fed one keyframe at a time (daily_update_stream.h)
+# against ApplyDailyUpdate on the shipped route days.
+evermap_add_test(map_update_stream
+  SOURCES test_daily_update_stream.cpp
+  DEPS evermap::map evermap::test_support evermap::test_sim_keyframes
+  LABELS map)

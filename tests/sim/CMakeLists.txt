@@ -30,3 +30,15 @@ evermap_add_test(sim_vision
   SOURCES test_rendered_views.cpp
   DEPS evermap::sim evermap::vision evermap::test_support opencv_core opencv_imgproc
   LABELS sim vision)
+
+# The simulator as an MRPT driver, the shared simulation and the robot-base
+# plugin (issue 17).
+evermap_add_test(sim_live
+  SOURCES
+    test_sim_sensor.cpp
+    test_shared_simulation.cpp
+  DEPS evermap::sim evermap::io evermap::test_support mrpt::obs mrpt::hwdrivers mrpt::nav mrpt::maps
+    mrpt::config mrpt::kinematics
+  LABELS sim)
+target_include_directories(test_sim_live PRIVATE ${PROJECT_SOURCE_DIR}/modules/navigation/include)
+add_dependencies(test_sim_live evermap_sim_base evermap_sim_sensor)

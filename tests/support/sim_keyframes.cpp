@@ -62,6 +62,16 @@ vision::EquirectCamera SimCamera() { return sim::PanoramaOptions{}.Camera(); }
 
 vision::FeatureOptions SimFeatures() { return vision::FeatureOptions{}; }
 
+std::map<int, Pose2D> NodeTruePoses(const HybridMap& map, const SimRun& teach) {
+  std::map<int, Pose2D> poses;
+  for (const auto& [id, node] : map.nodes) {
+    for (size_t k = 0; k < teach.keyframes.size(); ++k) {
+      if (teach.keyframes[k].stamp == node.created) poses[static_cast<int>(id)] = teach.truth[k];
+    }
+  }
+  return poses;
+}
+
 SimRun ReadSimRawlog(const std::string& path) {
   Collector c;
   io::ReadObservations(

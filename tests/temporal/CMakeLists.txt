@@ -1,10 +1,12 @@
 evermap_add_test(temporal
   SOURCES
     test_feature_place.cpp
+    test_feature_place_decision.cpp
     test_feature_place_file.cpp
     test_feature_place_map.cpp
     test_localisation.cpp
     test_map_file.cpp
+    test_place_score.cpp
     test_place_feature_frames.cpp
     test_real_data.cpp
     test_registration.cpp

@@ -98,7 +98,7 @@ TEST(FeaturePlacesSim, SpectralOrdersLocaliseTheNextDayAtLeastAsWellAsTheStaticM
     std::printf("order %d: %llu/%llu = %.3f\n", e.order, static_cast<unsigned long long>(e.errors),
                 static_cast<unsigned long long>(e.labelled), e.rate());
   }
-  std::printf("errors: %llu with no verified correspondence at any place, %llu at a wrong place\n",
+  std::printf("errors: %llu with no correspondence at any place (none), %llu at a wrong place\n",
               static_cast<unsigned long long>(chosen_none), static_cast<unsigned long long>(wrong_place));
   const uint64_t static_errors = report.per_order[0].errors;
   uint64_t best = static_errors;

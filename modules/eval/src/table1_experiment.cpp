@@ -1,17 +1,20 @@
 #include "evermap/eval/table1_experiment.h"
 
 #include <chrono>
+#include <filesystem>
 
 #include "evermap/core/error.h"
 #include "evermap/core/options.h"
 #include "evermap/eval/feature_localisation.h"
 #include "evermap/eval/place_labels.h"
+#include "evermap/eval/table1_checkpoint.h"
 #include "evermap/io/observation_source.h"
 #include "evermap/sim/sim_source.h"
 #include "evermap/temporal/localisation.h"
 #include "evermap/temporal/map_builder.h"
 #include "evermap/temporal/place_measures.h"
 #include "evermap/temporal/range_frames.h"
+#include "recorded_patrol.h"
 
 namespace evermap::eval {
 
@@ -22,9 +25,15 @@ constexpr Ticks kDay = 86400 * kTicksPerSecond;
 
 double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
-sim::SimulatorSource Patrol(const sim::World& world, const sim::RigOptions& rig, sim::RecordOptions record,
-                            const Table1Options& o, Ticks start, int days, uint64_t seed,
-                            std::function<void(double)> progress) {
+// The patrol request of one run, and the rig it is rendered with.
+struct PatrolRun {
+  sim::RigOptions rig;
+  sim::RecordOptions record;
+  sim::RecordRequest request;
+};
+
+PatrolRun Patrol(const sim::RigOptions& rig, sim::RecordOptions record, const Table1Options& o, Ticks start, int days,
+                 uint64_t seed) {
   // Table I reads the RGB-D camera only. The patrol rig's panorama (for the
   // episodic pipelines; 1024 x 320 by default, four times the RGB-D camera's
   // rays) is rendered at a token size; it draws no random numbers, so the
@@ -39,7 +48,26 @@ sim::SimulatorSource Patrol(const sim::World& world, const sim::RigOptions& rig,
   request.scenario = sim::Scenario::kPatrol;
   request.start = start;
   request.days = days;
-  return sim::SimulatorSource(world, patrol_rig, record, request, std::move(progress));
+  return {patrol_rig, record, request};
+}
+
+// Streams one run (and keeps it as a rawlog when the outputs ask for it).
+void Stream(const sim::World& world, const PatrolRun& run, std::function<void(double)> progress,
+            const Table1Outputs& outputs, const char* rawlog_name, Table1Result& result, const io::ItemVisitor& visit,
+            const io::GroundTruthVisitor& ground_truth = {}) {
+  std::string rawlog;
+  io::RawlogWriterOptions o;
+  if (!outputs.rawlog_dir.empty()) {
+    std::filesystem::create_directories(outputs.rawlog_dir);
+    rawlog = (std::filesystem::path(outputs.rawlog_dir) / (std::string(rawlog_name) + ".rawlog")).string();
+    o.images = io::ImageStorage::kExternal;
+    o.image_format = io::ExternalImageFormat::kJpeg;
+    o.jpeg_quality = run.rig.panorama.jpeg_quality;  // what Record() sets for the serialisation
+    o.gzip_level = outputs.rawlog_gzip_level;
+  }
+  const KeptRawlog kept = internal::StreamRun(world, run.rig, run.record, run.request, std::move(progress), rawlog,
+                                              o, visit, ground_truth);
+  if (!kept.path.empty()) result.rawlogs.push_back(kept);
 }
 
 HorizonResult EmptyResult(const Table1Options& o, size_t places) {
@@ -73,7 +101,7 @@ std::optional<std::string> Table1Options::Validate() const {
 
 Table1Result RunTable1Experiment(const sim::World& world, const sim::RigOptions& rig, const sim::RecordOptions& record,
                                  const Table1Options& options, const Table1Config& config,
-                                 const Table1Progress& progress) {
+                                 const Table1Progress& progress, const Table1Outputs& outputs) {
   if (auto e = options.Validate()) throw UsageError("table1 experiment: " + *e);
   for (const int k : options.orders) {
     if (k > config.features.model.max_order || k > config.octree.max_order) {
@@ -94,55 +122,73 @@ Table1Result RunTable1Experiment(const sim::World& world, const sim::RigOptions&
     };
   };
 
-  // 1. Training: one stream into both builders.
-  auto t = Clock::now();
-  temporal::FeaturePlaceBuilder images(defs, config.features, config.frames);
-  temporal::TemporalMapBuilder occupancy(defs, config.octree, config.registration);
+  // 1. Training: one stream into both builders (or the checkpoint's maps).
+  Table1Checkpoint* checkpoint = outputs.checkpoint;
   temporal::RangeFrameOptions range_options;
   range_options.range_image_decimation = config.octree.range_image_decimation;
-  {
-    sim::SimulatorSource training =
-        Patrol(world, rig, record, options, options.start, options.train_days, options.seed, report("training"));
-    training.Run([&](const io::SourceItem& item) {
-      if (const auto frame = temporal::ImageFrameOf(*item.observation, item.odometry, config.frames)) {
-        ++result.training_frames;
-        images.Add(*frame);
+  double loaded_wall_s = 0.0;
+  Table1Maps maps;
+  if (checkpoint != nullptr && checkpoint->Done(Table1Stage::kTraining)) {
+    if (progress) progress("training (from the checkpoint)", 0.0);
+    maps = checkpoint->LoadTraining(config.features, result);
+    result.resumed_stages.emplace_back(kTable1StageNames[0]);
+    loaded_wall_s += result.wall_s[0] + result.wall_s[1];
+  } else {
+    auto t = Clock::now();
+    temporal::FeaturePlaceBuilder images(defs, config.features, config.frames);
+    temporal::TemporalMapBuilder occupancy(defs, config.octree, config.registration);
+    Stream(world, Patrol(rig, record, options, options.start, options.train_days, options.seed), report("training"),
+           outputs, "train", result, [&](const io::SourceItem& item) {
+             if (const auto frame = temporal::ImageFrameOf(*item.observation, item.odometry, config.frames)) {
+               ++result.training_frames;
+               images.Add(*frame);
+             }
+             if (const auto frame = temporal::RangeFrameOf(*item.observation, item.odometry, range_options)) {
+               occupancy.Add(*frame);
+             }
+           });
+    result.wall_s[0] = Seconds(t);
+    t = Clock::now();
+    if (progress) progress("fitting", 0.0);
+    maps.images = images.Finish();
+    maps.occupancy = occupancy.Finish();
+    result.wall_s[1] = Seconds(t);
+    for (size_t i = 0; i < defs.size(); ++i) {
+      const temporal::FeaturePlace& f = maps.images.map.place(i);
+      const temporal::PlaceMap& o = maps.occupancy.places[i];
+      if (f.observation_count() == 0) {
+        throw DataError("table1 experiment: place \"" + f.name() + "\" was never observed");
       }
-      if (const auto frame = temporal::RangeFrameOf(*item.observation, item.odometry, range_options)) {
-        occupancy.Add(*frame);
-      }
-    });
-  }
-  result.wall_s[0] = Seconds(t);
-  t = Clock::now();
-  if (progress) progress("fitting", 0.0);
-  const temporal::FeaturePlaceFile image_map = images.Finish();
-  const temporal::TemporalMap occupancy_map = occupancy.Finish();
-  result.wall_s[1] = Seconds(t);
-  for (size_t i = 0; i < defs.size(); ++i) {
-    const temporal::FeaturePlace& f = image_map.map.place(i);
-    const temporal::PlaceMap& o = occupancy_map.places[i];
-    if (f.observation_count() == 0) throw DataError("table1 experiment: place \"" + f.name() + "\" was never observed");
-    const temporal::MemoryReport m = temporal::Measure(o);
-    result.build.push_back({f.name(), f.observation_count(), f.feature_count(), f.Memory().total(), o.cell_count(),
-                            m.dynamic_cells});
+      const temporal::MemoryReport m = temporal::Measure(o);
+      result.build.push_back({f.name(), f.observation_count(), f.feature_count(), f.Memory().total(), o.cell_count(),
+                              m.dynamic_cells});
+    }
+    if (checkpoint != nullptr) checkpoint->SaveTraining(maps, result);
+    if (outputs.after_stage) outputs.after_stage(static_cast<size_t>(Table1Stage::kTraining));
   }
 
   // 2. The test days.
-  const temporal::Localiser localiser(occupancy_map, config.registration, config.localisation);
+  const temporal::Localiser localiser(maps.occupancy, config.registration, config.localisation);
   result.test_days = {options.start + options.train_days * kDay,
                       options.start + (options.train_days + options.far_offset_days) * kDay};
   const std::array<const char*, 2> steps = {"test: next day", "test: far day"};
+  const std::array<Table1Stage, 2> stages = {Table1Stage::kNextDay, Table1Stage::kFarDay};
   for (size_t h = 0; h < 2; ++h) {
-    t = Clock::now();
+    if (checkpoint != nullptr && checkpoint->Done(stages[h])) {
+      checkpoint->LoadTestDay(h, result);
+      result.resumed_stages.emplace_back(kTable1StageNames[static_cast<size_t>(stages[h])]);
+      loaded_wall_s += result.wall_s[2 + h];
+      continue;
+    }
+    const auto t = Clock::now();
     FeatureLocalisationRequest fr;
     fr.orders = options.orders;
     fr.frames = config.frames;
-    FeatureTrialScorer image_scorer(image_map.map, fr);
+    FeatureTrialScorer image_scorer(maps.images.map, fr);
     TemporalLocalisationRequest tr;
     tr.orders = options.orders;
     tr.frames = range_options;
-    TemporalTrialScorer occupancy_scorer(occupancy_map, localiser, tr);
+    TemporalTrialScorer occupancy_scorer(maps.occupancy, localiser, tr);
     for (size_t m = 0; m < 2; ++m) result.results[m][h] = EmptyResult(options, defs.size());
     auto confusion = [&](size_t modality) {
       return [&, modality](const LocalisationTrial& trial) {
@@ -156,9 +202,9 @@ Table1Result RunTable1Experiment(const sim::World& world, const sim::RigOptions&
     };
     const TrialVisitor on_image = confusion(kImages), on_occupancy = confusion(kOccupancy);
     PlaceLabels labels;
-    sim::SimulatorSource test =
-        Patrol(world, rig, record, options, result.test_days[h], 1, options.seed + 1 + h, report(steps[h]));
-    test.Run(
+    Stream(
+        world, Patrol(rig, record, options, result.test_days[h], 1, options.seed + 1 + h), report(steps[h]), outputs,
+        kTable1StageNames[static_cast<size_t>(stages[h])], result,
         [&](const io::SourceItem& item) {
           image_scorer.Score(*item.observation, item.odometry, labels.current(), on_image);
           occupancy_scorer.Score(*item.observation, item.odometry, labels.current(), on_occupancy);
@@ -171,8 +217,10 @@ Table1Result RunTable1Experiment(const sim::World& world, const sim::RigOptions&
       result.results[m][h].per_order = reports[m]->per_order;
     }
     result.wall_s[2 + h] = Seconds(t);
+    if (checkpoint != nullptr) checkpoint->SaveTestDay(h, result);
+    if (outputs.after_stage) outputs.after_stage(static_cast<size_t>(stages[h]));
   }
-  result.total_wall_s = Seconds(t_all);
+  result.total_wall_s = Seconds(t_all) + loaded_wall_s;
   return result;
 }
 

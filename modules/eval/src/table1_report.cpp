@@ -97,7 +97,7 @@ std::string Markdown(const Table1Result& r, const Table1ReportContext& c) {
     }
   }
   md << "\n## How the errors split\n\nAn error is a wrong place or \"none\": no place could be scored (image "
-        "features: not one epipolar-verified correspondence with any place's predicted set; occupancy: too few "
+        "features: not one tentative correspondence with any place's predicted set; occupancy: too few "
         "common cells).\n\n| modality | horizon | order | errors | of them none |\n|---|---|---|---|---|\n";
   for (size_t m = 0; m < 2; ++m) {
     for (size_t h = 0; h < 2; ++h) {
@@ -124,11 +124,26 @@ std::string Markdown(const Table1Result& r, const Table1ReportContext& c) {
     }
   }
   md << "- `trials_<images|occupancy>_<next_day|far_day>.csv`: every trial, the columns of `temporal localise "
-        "--csv` (stamp, order, truth, chosen, correct, the distance per place)\n";
+        "--csv` (stamp, order, truth, chosen, correct, the score per place)\n";
+  md << "- `progress.json`, `checkpoint/`: the completed stages and what `--resume` continues from (the fitted "
+        "maps `images.evpl`, `occupancy.evtm`, the test days' results)\n";
+  for (const KeptRawlog& k : r.rawlogs) {
+    md << "- `" << fs::path(k.path).filename().string() << "` (in `" << fs::path(k.path).parent_path().filename().string()
+       << "/`): the run as a rawlog, " << k.entries << " entries, " << FormatFixed(static_cast<double>(k.bytes) / 1e6, 1)
+       << " MB, images external in `" << fs::path(k.images_dir).filename().string() << "/` (" << k.image_files
+       << " files, " << FormatFixed(static_cast<double>(k.image_bytes) / 1e6, 1) << " MB)\n";
+  }
+  if (!r.resumed_stages.empty()) {
+    md << "\nResumed: ";
+    for (size_t i = 0; i < r.resumed_stages.size(); ++i) md << (i ? ", " : "") << r.resumed_stages[i];
+    md << " loaded from the checkpoint of an earlier run (their wall times are that run's).\n";
+  }
   md << "\n## Notes\n\n- Image features: upright ORB on the RGB image (the paper's CenSurE/BRIEF are not in Debian's "
         "OpenCV), matched to each place's predicted set and verified by epipolar geometry; the place with most "
-        "verified correspondences wins.\n- Occupancy: the spectral octree of each place, the frame aligned by ICP, "
-        "normalised Hamming distance over the cells both observe.\n- Wall time: training "
+        "verified correspondences wins (on equal counts, most tentative ones).\n- Occupancy: the spectral octree of "
+        "each place, the frame aligned by ICP, scored by `[temporal_localisation] score` (default: the "
+        "log-likelihood ratio of the observed cells under the predicted p(t), highest wins; `hamming`: normalised "
+        "Hamming distance over the cells both observe).\n- Wall time: training "
      << FormatFixed(r.wall_s[0], 1) << " s (rendering and both builders), fitting " << FormatFixed(r.wall_s[1], 1)
      << " s, test days " << FormatFixed(r.wall_s[2], 1) << " s and " << FormatFixed(r.wall_s[3], 1) << " s; total "
      << FormatFixed(r.total_wall_s, 1) << " s.\n";
@@ -209,6 +224,16 @@ std::string Json(const Table1Result& r, const Table1ReportContext& c) {
                  {"next_day", r.wall_s[2]},
                  {"far_day", r.wall_s[3]},
                  {"total", r.total_wall_s}};
+  j["resumed_stages"] = r.resumed_stages;
+  j["rawlogs"] = nlohmann::ordered_json::array();
+  for (const KeptRawlog& k : r.rawlogs) {
+    j["rawlogs"].push_back({{"path", k.path},
+                            {"entries", k.entries},
+                            {"bytes", k.bytes},
+                            {"images_dir", k.images_dir},
+                            {"image_files", k.image_files},
+                            {"image_bytes", k.image_bytes}});
+  }
   return j.dump(2) + "\n";
 }
 

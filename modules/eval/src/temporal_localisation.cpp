@@ -29,7 +29,8 @@ void TemporalTrialScorer::Score(const mrpt::obs::CObservation& observation, cons
     trial.order_index = k;
     trial.truth = truth;
     trial.chosen = r.best >= 0 ? map_.places[static_cast<size_t>(r.best)].name() : "none";
-    for (const temporal::PlaceScore& s : r.scores) trial.distances.push_back(s.distance);
+    const temporal::PlaceScoreRule rule = localiser_.options().score;
+    for (const temporal::PlaceScore& s : r.scores) trial.distances.push_back(s.Value(rule));
     if (!trial.truth.empty()) {
       ++report_.per_order[k].labelled;
       if (!trial.correct()) ++report_.per_order[k].errors;

@@ -57,7 +57,6 @@ FeatureLocalisation FeaturePlaceMap::Localise(const vision::FeatureSet& features
   if (auto error = features.Check()) throw DataError("localisation: " + *error);
   FeatureLocalisation result;
   result.scores.resize(places_.size());
-  uint32_t best = 0;
   std::vector<Eigen::Vector3d> ref, query;
   for (size_t i = 0; i < places_.size(); ++i) {
     const FeaturePlace& place = places_[i];
@@ -81,11 +80,22 @@ FeatureLocalisation FeaturePlaceMap::Localise(const vision::FeatureSet& features
     const vision::RelativePose pose = EstimateRelativePose(ref, query, config_.pose, rng);
     score.pose = pose.status;
     score.verified = static_cast<uint32_t>(std::max(pose.inliers, 0));
-    if (score.verified > best) {
-      best = score.verified;
+  }
+  // Step 5: the most verified correspondences, then the most tentative ones
+  // (ties: the lower index).
+  for (size_t i = 0; i < places_.size(); ++i) {
+    const FeaturePlaceScore& s = result.scores[i];
+    if (s.verified == 0 && s.matches == 0) continue;
+    if (result.best < 0) {
+      result.best = static_cast<int>(i);
+      continue;
+    }
+    const FeaturePlaceScore& b = result.scores[static_cast<size_t>(result.best)];
+    if (s.verified > b.verified || (s.verified == b.verified && s.matches > b.matches)) {
       result.best = static_cast<int>(i);
     }
   }
+  if (result.best >= 0) result.verified = result.scores[static_cast<size_t>(result.best)].verified > 0;
   return result;
 }
 

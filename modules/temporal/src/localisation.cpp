@@ -4,6 +4,7 @@
 
 #include "evermap/core/options.h"
 #include "evermap/temporal/map_builder.h"
+#include "evermap/temporal/place_score.h"
 #include "evermap/temporal/spectral_octree.h"
 
 namespace evermap::temporal {
@@ -48,7 +49,7 @@ std::vector<PlaceObservation> Localiser::Observe(const RangeFrame& frame) const 
 LocalisationResult Localiser::Score(const std::vector<PlaceObservation>& observed, double t_s, int order) const {
   LocalisationResult r;
   r.scores.resize(observed.size());
-  double best = 2.0;
+  const bool hamming = options_.score == PlaceScoreRule::kHamming;
   std::vector<float> p;
   for (size_t i = 0; i < observed.size(); ++i) {
     const PlaceObservation& o = observed[i];
@@ -56,17 +57,17 @@ LocalisationResult Localiser::Score(const std::vector<PlaceObservation>& observe
     p.resize(o.cells.size());
     map_.places[i].PredictCells(t_s, order, o.cells, p);
     s.common = static_cast<uint32_t>(o.cells.size());
-    for (size_t k = 0; k < o.cells.size(); ++k) {
-      const bool predicted = p[k] >= options_.occupied_threshold;
-      if (predicted != (o.occupied[k] != 0)) ++s.mismatches;
+    s.mismatches = HammingMismatches(p, o.occupied, options_.occupied_threshold);
+    if (s.common < static_cast<uint32_t>(options_.min_common_cells)) continue;
+    s.scored = true;
+    s.distance = static_cast<double>(s.mismatches) / s.common;
+    s.log_likelihood = LogLikelihoodRatio(p, o.occupied, options_.likelihood_floor);
+    if (r.best < 0) {
+      r.best = static_cast<int>(i);
+      continue;
     }
-    if (s.common >= static_cast<uint32_t>(options_.min_common_cells)) {
-      s.distance = static_cast<double>(s.mismatches) / s.common;
-      if (s.distance < best) {
-        best = s.distance;
-        r.best = static_cast<int>(i);
-      }
-    }
+    const PlaceScore& b = r.scores[static_cast<size_t>(r.best)];
+    if (hamming ? s.distance < b.distance : s.log_likelihood > b.log_likelihood) r.best = static_cast<int>(i);
   }
   return r;
 }

@@ -65,7 +65,10 @@ const OptionTable<LocalisationOptions>& LocalisationTable() {
   using O = LocalisationOptions;
   static const OptionTable<O> table = {
       Integer("min_common_cells", &O::min_common_cells, Range::Closed(1, 1e9)),
+      config::Choice("score", &O::score,
+                     {{"hamming", PlaceScoreRule::kHamming}, {"log_likelihood", PlaceScoreRule::kLogLikelihood}}),
       Number("occupied_threshold", &O::occupied_threshold, Range::Open(0, 1)),
+      Number("likelihood_floor", &O::likelihood_floor, Range::Open(0, 0.5)),
       Number("max_offset_m", &O::max_offset_m, Range::Positive()),
       Number("max_offset_deg", &O::max_offset_deg, Range::OpenClosed(0, 180)),
   };

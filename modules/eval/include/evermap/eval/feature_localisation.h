@@ -5,9 +5,10 @@
 // of the source (temporal/place_feature_frames.h) has its features extracted
 // once and is then localised with each requested order; a frame counts for
 // an order's error rate when it carries a label, and is an error when the
-// winning place is not the labelled one (or no place verified a single
-// correspondence: chosen "none"). Odometry is not used: the answer depends
-// on the image and its time only.
+// winning place is not the labelled one (or no place has a single tentative
+// correspondence: chosen "none"; when no place verifies any, the tentative
+// ones decide, feature_place_map.h step 5). Odometry is not used: the
+// answer depends on the image and its time only.
 //
 // The trials are LocalisationTrial rows of temporal localisation, so both
 // modalities share one CSV (`places localise --csv` = `temporal localise

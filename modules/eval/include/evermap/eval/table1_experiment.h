@@ -20,6 +20,11 @@
 //      TemporalTrialScorer), with the per-place confusion counts.
 // Deterministic for given inputs (the renderer's thread count does not
 // change the observations).
+//
+// Optional outputs (Table1Outputs): stages saved as they finish and skipped
+// when a checkpoint already holds them (table1_checkpoint.h: resuming gives
+// the result an uninterrupted run gives), and the three runs also kept as
+// rawlogs with external images.
 #pragma once
 
 #include <array>
@@ -85,6 +90,16 @@ struct PlaceBuildFigures {
   uint64_t dynamic_cells = 0;
 };
 
+// A rawlog written beside the run (Table1Outputs::rawlog_dir).
+struct KeptRawlog {
+  std::string path;
+  std::string images_dir;
+  uint64_t entries = 0;
+  uint64_t bytes = 0;        // the rawlog file
+  uint64_t image_files = 0;
+  uint64_t image_bytes = 0;  // the files in images_dir
+};
+
 struct Table1Result {
   Table1Options options;
   std::vector<std::string> places;  // index order of the confusion matrices
@@ -93,16 +108,38 @@ struct Table1Result {
   uint64_t training_frames = 0;
   std::vector<PlaceBuildFigures> build;
   std::array<double, 4> wall_s{};  // training + building, fitting, test day 1, test day 2
-  double total_wall_s = 0.0;
+  double total_wall_s = 0.0;       // this run's, plus the stages loaded from a checkpoint
+  std::vector<std::string> resumed_stages;  // loaded from the checkpoint, not run
+  std::vector<KeptRawlog> rawlogs;          // written by this run, in stage order
+};
+
+class Table1Checkpoint;  // table1_checkpoint.h
+
+struct Table1Outputs {
+  // Saves each stage as it finishes and loads (instead of running) the
+  // stages it already holds. May be null.
+  Table1Checkpoint* checkpoint = nullptr;
+  // Non-empty: the runs this call streams are also written to
+  // <rawlog_dir>/train.rawlog, next_day.rawlog, far_day.rawlog (created),
+  // images external in <stem>_Images as JPEG at the rig's jpeg_quality -
+  // the very bytes the streamed images were decoded from, so pipelines
+  // reading these rawlogs get the streamed observations (recorded_patrol.h).
+  // A rawlog or images folder that exists already is a UsageError (before
+  // that stage runs).
+  std::string rawlog_dir;
+  int rawlog_gzip_level = 1;
+  // Called after each stage this call runs has finished (and been saved).
+  std::function<void(size_t stage)> after_stage;  // index into kTable1StageNames
 };
 
 // What the experiment is doing: a step label and its done fraction.
 using Table1Progress = std::function<void(const std::string& step, double fraction)>;
 
 // UsageError for invalid options; ConfigError for invalid configs; DataError
-// if a training place received no observation.
+// if a training place received no observation (or a checkpoint is corrupt).
 Table1Result RunTable1Experiment(const sim::World& world, const sim::RigOptions& rig,
                                  const sim::RecordOptions& record, const Table1Options& options,
-                                 const Table1Config& config, const Table1Progress& progress = {});
+                                 const Table1Config& config, const Table1Progress& progress = {},
+                                 const Table1Outputs& outputs = {});
 
 }  // namespace evermap::eval

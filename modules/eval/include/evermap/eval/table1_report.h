@@ -9,7 +9,7 @@
 //                  error_pct,none,paper_error_pct (one row per modality,
 //                  horizon and order; none = trials where no place scored);
 //   summary.json   the same figures, the options, build figures and wall
-//                  times;
+//                  times, the stages a resumed run loaded, the kept rawlogs;
 //   confusion_<images|occupancy>_<next_day|far_day>.png  one panel per order
 //                  (export/confusion_png.h);
 //   error_vs_order.png  error % against order, both modalities and

@@ -36,7 +36,10 @@ struct LocalisationTrial {
   std::string truth;       // empty: the frame has no label
   std::string chosen;      // place name, or "none"
   bool correct() const { return chosen == truth; }
-  std::vector<double> distances;  // by place, the normalised Hamming distances
+  // By place, the score the localiser's rule compares (Localiser::options().score):
+  // log-likelihood ratio in nats (higher wins) or normalised Hamming distance
+  // (lower wins); image features: verified correspondences (higher wins).
+  std::vector<double> distances;
 };
 
 struct OrderErrors {
@@ -86,7 +89,7 @@ TemporalLocalisationReport EvaluateTemporalLocalisation(
 
 // The per-trial CSV of `temporal localise --csv`:
 // stamp,order,truth,chosen,correct,d_<place>... (stamp ISO UTC, correct 1/0,
-// empty without a label; distances with 4 decimals).
+// empty without a label; the per-place scores with 4 decimals).
 std::string LocalisationCsvHeader(const temporal::TemporalMap& map);
 // The same header for any modality's places (feature_localisation.h).
 std::string LocalisationCsvHeader(std::span<const std::string> place_names);

@@ -7,6 +7,13 @@
 // this process, once, and streamed: plain observations, every observation of
 // a sensory frame, and the actions of action collections (odometry
 // increments). Both rawlog formats, gzip-compressed or not.
+//
+// Images stored externally (rawlog-grabber, CCameraSensor) are found as
+// MRPT's readers find them (images_directory.h: <stem>_Images beside the
+// rawlog), which is MRPT's image path base while Produce() runs (restored
+// afterwards). They load lazily, when a pipeline needs the pixels; a missing
+// or undecodable image file is then a DataError naming the rawlog, the
+// entry, the observation and the image path.
 #pragma once
 
 #include <cstdint>

@@ -11,9 +11,24 @@
 //     place, so a score does not depend on the other places);
 //  4. the similarity of l is the number of verified correspondences (the
 //     pose's inliers, also when too few to accept the pose, as
-//     map::SimilarityOf counts them).
-// The place with the most wins (ties: the lower index); none if every
-// place scores 0.
+//     map::SimilarityOf counts them);
+//  5. the place with the most verified correspondences wins; among places
+//     with as many (in particular when none verifies any) the one with the
+//     most tentative correspondences (ties: the lower index); none if no
+//     place has a single tentative correspondence.
+// Why step 5 goes beyond the paper: the epipolar filter cannot run on fewer
+// than min_matches correspondences or on fewer than min_inliers distinct
+// bearings, and in views with little texture (a printer, a kitchen wall, any
+// place at night: 16-35 ORB features an image in the simulated office) it
+// fails at every place, the right one included. Then the paper's rule
+// answers none although the right place holds most of the tentative
+// correspondences (9-17 against at most 4 elsewhere). In Table I (a week's
+// training, 1152 test images a day) the paper's rule left 176 images of
+// the next day unanswered with the static map and 132 at order 2, none of
+// them at a wrong place; with step 5, 37 and 12 are wrong, nearly all at
+// the entrance at night (a closed door: 0-12 features, at most 2 tentative
+// correspondences anywhere). Verified correspondences still always outrank
+// tentative ones.
 #pragma once
 
 #include <cstdint>
@@ -32,7 +47,8 @@ struct FeaturePlaceScore {
 };
 
 struct FeatureLocalisation {
-  int best = -1;  // place index; -1 if no place has a verified correspondence
+  int best = -1;  // place index; -1 if no place has a tentative correspondence
+  bool verified = false;  // the winner has verified correspondences (else chosen by tentative ones)
   std::vector<FeaturePlaceScore> scores;  // by place
 };
 

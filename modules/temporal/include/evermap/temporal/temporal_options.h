@@ -63,16 +63,31 @@ struct RegistrationOptions {
   std::optional<std::string> Validate() const;
 };
 
+// How a place's predicted occupancy is compared with the observed cells
+// (localisation.h explains both).
+enum class PlaceScoreRule {
+  kHamming,        // the paper's: normalised Hamming distance to s'(t) = p(t) >= threshold
+  kLogLikelihood,  // log-likelihood ratio of the observation under p(t) against p = 1/2
+};
+
 struct LocalisationOptions {
   int min_common_cells = 20;  // fewer cells observed by both: the place cannot match
-  double occupied_threshold = 0.5;  // s'(t) = p(t) >= this
+  PlaceScoreRule score = PlaceScoreRule::kLogLikelihood;
+  double occupied_threshold = 0.5;  // hamming: s'(t) = p(t) >= this
+  // log_likelihood: p(t) is clamped to [floor, 1 - floor], the chance that a
+  // cell is observed against a perfect prediction (registration and cell
+  // quantisation; correctly placed frames of the simulated office disagree
+  // with their place's map in 1-9 % of their cells). Keeps one such cell
+  // from vetoing a place.
+  double likelihood_floor = 0.05;
   // The robot stands near one of the places: an ICP alignment to a place
   // that needs a larger correction than this is rejected (the frame is then
   // compared at the place pose itself).
   double max_offset_m = 0.4;
   double max_offset_deg = 10.0;
 
-  // Keys: min_common_cells, occupied_threshold, max_offset_m, max_offset_deg.
+  // Keys: min_common_cells, score (hamming | log_likelihood),
+  // occupied_threshold, likelihood_floor, max_offset_m, max_offset_deg.
   static LocalisationOptions FromConfig(const config::IniSection& section);
   std::optional<std::string> Validate() const;
 };
