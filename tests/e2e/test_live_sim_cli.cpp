@@ -11,8 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -38,6 +38,25 @@ namespace evermap::testing {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The sanitizer runtimes this test process runs with (none in the normal
+// build), as an LD_PRELOAD list: the plugin, built like the test, needs them
+// loaded first in rawlog-grabber, which is not instrumented.
+std::string SanitizerRuntimes() {
+  std::ifstream maps("/proc/self/maps");
+  std::vector<std::string> found;
+  for (std::string line; std::getline(maps, line);) {
+    const size_t slash = line.find('/');
+    if (slash == std::string::npos) continue;
+    const std::string path = line.substr(slash);
+    const std::string name = fs::path(path).filename().string();
+    if (name.rfind("libasan.so", 0) != 0 && name.rfind("libubsan.so", 0) != 0) continue;
+    if (std::find(found.begin(), found.end(), path) == found.end()) found.push_back(path);
+  }
+  std::string list;
+  for (const std::string& path : found) list += (list.empty() ? "" : ":") + path;
+  return list;
+}
 
 // rawlog-grabber with a pipe on stdin (it polls stdin for a key; /dev/null
 // reads as one at once), in `dir`; returns its exit status once it ends,
@@ -211,11 +230,7 @@ TEST_F(LiveSimCli, RawlogGrabberRecordsTheDriverThroughItsPluginOption) {
   std::ofstream(ini, std::ios::app) << "rgbd_period_s = 3\n";
   const fs::path log = run / "grabber.log";
   const std::string plugin = (BinaryDir() / "lib" / "libevermap_sim_sensor.so").string();
-  // The sanitizer runtimes the plugin links (none in the normal build).
-  const auto ldd = RunCommand("ldd " + ShellQuote(plugin) + " | awk '/libasan|libubsan/ {print $3}' | paste -sd:");
-  ASSERT_EQ(ldd.exit_code, 0) << ldd.err;
-  std::string runtimes = ldd.out;
-  while (!runtimes.empty() && std::isspace(static_cast<unsigned char>(runtimes.back()))) runtimes.pop_back();
+  const std::string runtimes = SanitizerRuntimes();
   const int code = RunRawlogGrabber(run, {"-p", plugin, ini.string()}, log, runtimes);
   const std::string text = [&] {
     const auto bytes = ReadBytes(log);
