@@ -6,10 +6,12 @@ evermap_add_test(sim_world
   DEPS evermap::sim evermap::test_support
   LABELS sim)
 
-# Ray casting geometry, textures, determinism.
+# Ray casting geometry, textures, determinism; desk places that the RGB-D
+# camera can tell apart.
 evermap_add_test(sim_render
   SOURCES
     test_renderer.cpp
+    test_desk_furnishing.cpp
   DEPS evermap::sim evermap::test_support opencv_imgproc opencv_features2d
   LABELS sim)
 

@@ -1,5 +1,6 @@
-// Hamming localisation on simulated patrols of the office: a training week
-// builds the map, a test day is localised with orders 0..4. The simulator's
+// Occupancy localisation (the default score) on simulated patrols of the
+// office: a training week patrolled every 30 minutes builds the map, a test
+// day patrolled as often is localised with orders 0..4. The simulator's
 // ground-truth place labels are read here (evaluation) only.
 #include <gtest/gtest.h>
 
@@ -55,7 +56,7 @@ class PatrolLocalisation : public ::testing::Test {
     OctreeOptions octree;
     octree.resolution_m = 0.25;
     TemporalMapBuilder builder(LoadPlaces(ini), octree, RegistrationOptions{});
-    const auto training = RecordPatrol("2026-11-02T00:00", 7, 1, 90);
+    const auto training = RecordPatrol("2026-11-02T00:00", 7, 1, 30);
     for (const LabelledFrame& f : training) {
       const FrameOutcome out = builder.Add(f.frame);
       if (out.place >= 0) {
@@ -66,7 +67,7 @@ class PatrolLocalisation : public ::testing::Test {
     }
     training_frames_ = training.size();
     map_ = new TemporalMap(builder.Finish());
-    test_ = new std::vector<LabelledFrame>(RecordPatrol("2026-11-09T00:00", 1, 2, 90));
+    test_ = new std::vector<LabelledFrame>(RecordPatrol("2026-11-09T00:00", 1, 2, 30));
   }
   static void TearDownTestSuite() {
     delete map_;
@@ -84,13 +85,13 @@ size_t PatrolLocalisation::training_frames_ = 0, PatrolLocalisation::assigned_ =
 
 // One test (one recording): ctest runs every test in its own process.
 TEST_F(PatrolLocalisation, BuildsTheWeekAndPicksTheRightPlaceWithSpectralOrdersBeatingTheStaticMap) {
-  ASSERT_EQ(training_frames_, 7u * 16 * 8);
+  ASSERT_EQ(training_frames_, 7u * 48 * 8);
   EXPECT_EQ(assigned_, training_frames_);
   EXPECT_EQ(assigned_right_, assigned_);  // odometry error is well below the place spacing
   EXPECT_GT(registered_, assigned_ * 8 / 10);
   ASSERT_EQ(map_->places.size(), 8u);
   for (const PlaceMap& p : map_->places) {
-    EXPECT_EQ(p.stats().frames, 7u * 16) << p.name();
+    EXPECT_EQ(p.stats().frames, 7u * 48) << p.name();
     EXPECT_GT(p.cell_count(), 100u) << p.name();
     EXPECT_GT(p.cells().dynamic_count(), 0u) << p.name();
   }
@@ -112,15 +113,17 @@ TEST_F(PatrolLocalisation, BuildsTheWeekAndPicksTheRightPlaceWithSpectralOrdersB
     }
   }
   const double n = static_cast<double>(test_->size());
-  ASSERT_EQ(test_->size(), 16u * 8);
+  ASSERT_EQ(test_->size(), 48u * 8);
   for (int order = 0; order <= 4; ++order) {
     std::printf("order %d: error rate %.3f, mean distance at the true place %.4f\n", order, errors[order] / n,
                 true_distance[order] / n);
   }
-  // Order 0 is confused only where the geometry is ambiguous (the mirrored
-  // desk rows, two places facing a blank wall); no spectral order does worse
-  // and the spectral orders together do better.
-  EXPECT_LE(errors[0] / n, 0.2);
+  // Order 0 is confused mostly where the geometry is ambiguous (the entrance's
+  // closed door and the shelves' wall, both a flat surface ahead); no spectral
+  // order does worse and the spectral orders together do better. Trained every
+  // 90 minutes (112 frames a place) instead of every 30, orders 2-4 erred 17-19
+  // of 384 against order 0's 15: too few samples for 3-4 components a cell.
+  EXPECT_LE(errors[0] / n, 0.08);
   int best_spectral = errors[1];
   for (int order = 1; order <= 4; ++order) {
     EXPECT_LE(errors[order], errors[0]) << "order " << order;

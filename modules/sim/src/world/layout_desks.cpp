@@ -1,6 +1,9 @@
 // The four rows of desks: two back-to-back blocks, one along the south
 // windows and one along the north wall, centred on x = X / 2. Desk k is used
-// by person k (k <= [people] count); the rest are free desks.
+// by person k (k <= [people] count); the rest are free desks. The two blocks
+// are laid out point-symmetrically about the floor's centre; what makes each
+// desk its own (pedestal side, monitor position, corner item, books) comes
+// from the layout seed.
 #include <numbers>
 #include <string>
 
@@ -12,8 +15,58 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Static desk furniture in the desk frame (+y = the user's side).
-void AddDesk(LayoutBuilder& b, const Pose2& f, bool divider, std::uint32_t desk,
+// A draw in [0, 1) for desk `number`'s `what`; keyed, not sequential, so
+// furnishing a desk leaves every other box's texture seed as it was.
+double DeskDraw(LayoutBuilder& b, int number, int what) {
+  return b.Random(-1000 - 16 * number - what);
+}
+
+std::uint32_t DeskSeed(LayoutBuilder& b, int number, int what) {
+  return static_cast<std::uint32_t>(DeskDraw(b, number, what) * 4294967296.0);
+}
+
+// The one thing a user keeps in the free back corner beside the monitor (the
+// laptop goes in front of it, papers and books on the other side), or nothing.
+void AddCornerItem(LayoutBuilder& b, const Pose2& f, int number, std::uint32_t desk) {
+  const double top = kDeskTopZ, x = -0.53, y = -0.27;
+  const int kind = static_cast<int>(DeskDraw(b, number, 3) * 5);
+  auto mat = [&](Texture t, float r, float g, float bl, int what) {
+    return Mat(t, r, g, bl, DeskSeed(b, number, what), 0.05f);
+  };
+  switch (kind) {
+    case 1:  // a potted plant
+      b.Add(LocalBox(f, {x, y, top + 0.06}, {0.06, 0.06, 0.06},
+                     mat(Texture::kPlain, 0.55f, 0.3f, 0.2f, 4), desk));
+      b.Add(LocalBox(f, {x, y, top + 0.24}, {0.11, 0.06, 0.12},
+                     mat(Texture::kFoliage, 0.2f, 0.45f, 0.2f, 5), desk));
+      break;
+    case 2:  // upright binders
+      b.Add(LocalBox(f, {x, y, top + 0.15}, {0.12, 0.05, 0.15},
+                     mat(Texture::kBooks, 0.25f, 0.3f, 0.5f, 4), desk));
+      break;
+    case 3:  // a desk lamp
+      b.Add(LocalBox(f, {x, y, top + 0.01}, {0.07, 0.05, 0.01},
+                     mat(Texture::kMetal, 0.2f, 0.2f, 0.22f, 4), desk));
+      b.Add(LocalBox(f, {x, y, top + 0.22}, {0.015, 0.015, 0.2},
+                     mat(Texture::kMetal, 0.2f, 0.2f, 0.22f, 5), desk));
+      b.Add(LocalBox(f, {x + 0.05, y, top + 0.43}, {0.09, 0.05, 0.03},
+                     mat(Texture::kPlain, 0.8f, 0.75f, 0.3f, 6), desk));
+      break;
+    case 4:  // archive boxes, one on the other
+      b.Add(LocalBox(f, {x, y, top + 0.1}, {0.12, 0.06, 0.1},
+                     mat(Texture::kCardboard, 0.6f, 0.48f, 0.32f, 4), desk));
+      b.Add(LocalBox(f, {x, y, top + 0.27}, {0.1, 0.06, 0.07},
+                     mat(Texture::kCardboard, 0.62f, 0.5f, 0.34f, 5), desk));
+      break;
+    default:
+      break;
+  }
+}
+
+// Static desk furniture in the desk frame (+y = the user's side). Each desk's
+// pedestal side, monitor position and corner item are drawn from the layout
+// seed: desks are alike, but the two blocks are not mirror images.
+void AddDesk(LayoutBuilder& b, const Pose2& f, bool divider, int number, std::uint32_t desk,
              std::uint32_t monitor) {
   const Material wood = Mat(Texture::kWood, 0.64f, 0.47f, 0.3f, b.NextSeed(), 0.05f);
   const double hw = kDeskHalfWidth, hd = kDeskHalfDepth, top = kDeskTopZ;
@@ -23,7 +76,9 @@ void AddDesk(LayoutBuilder& b, const Pose2& f, bool divider, std::uint32_t desk,
                    {0.02, hd - 0.03, (top - 0.03) / 2},
                    Mat(Texture::kWood, 0.6f, 0.45f, 0.3f, b.NextSeed(), 0.05f), desk));
   }
-  b.Add(LocalBox(f, {-0.42, -0.02, 0.3}, {0.2, 0.25, 0.28},
+  const double pedestal_x = DeskDraw(b, number, 0) < 0.5 ? -0.42 : 0.42;
+  const double monitor_x = 0.16 * (DeskDraw(b, number, 1) - 0.5);
+  b.Add(LocalBox(f, {pedestal_x, -0.02, 0.3}, {0.2, 0.25, 0.28},
                  Mat(Texture::kMetal, 0.62f, 0.62f, 0.65f, b.NextSeed(), 0.05f), desk));
   b.Add(LocalBox(f, {0, 0.1, top + 0.01}, {0.22, 0.07, 0.01},
                  Mat(Texture::kPlain, 0.15f, 0.15f, 0.17f), desk));
@@ -39,12 +94,13 @@ void AddDesk(LayoutBuilder& b, const Pose2& f, bool divider, std::uint32_t desk,
     b.Add(LocalBox(f, {0, -hd, top + 0.22}, {hw, 0.015, 0.22},
                    Mat(Texture::kFabric, 0.3f, 0.45f, 0.55f, b.NextSeed(), 0.03f), desk));
   }
-  b.Add(LocalBox(f, {0, -0.18, top + 0.32}, {0.28, 0.015, 0.17},
+  b.Add(LocalBox(f, {monitor_x, -0.18, top + 0.32}, {0.28, 0.015, 0.17},
                  Mat(Texture::kScreen, 0.1f, 0.1f, 0.12f, b.NextSeed()), monitor));
-  b.Add(LocalBox(f, {0, -0.2, top + 0.08}, {0.035, 0.025, 0.08},
+  b.Add(LocalBox(f, {monitor_x, -0.2, top + 0.08}, {0.035, 0.025, 0.08},
                  Mat(Texture::kMetal, 0.3f, 0.3f, 0.32f, b.NextSeed()), monitor));
-  b.Add(LocalBox(f, {0, -0.2, top + 0.005}, {0.1, 0.08, 0.005},
+  b.Add(LocalBox(f, {monitor_x, -0.2, top + 0.005}, {0.1, 0.08, 0.005},
                  Mat(Texture::kMetal, 0.3f, 0.3f, 0.32f, b.NextSeed()), monitor));
+  AddCornerItem(b, f, number, desk);
 }
 
 }  // namespace
@@ -63,7 +119,7 @@ void BuildDesks(const WorldOptions& w, const PeopleOptions& p, LayoutBuilder& b)
       d.desk_id = b.registry().Add("desk_" + std::to_string(number));
       const std::uint32_t monitor = b.registry().Add("monitor_" + std::to_string(number));
       d.chair_id = b.registry().Add("chair_" + std::to_string(number), Kind::kChair, number - 1);
-      AddDesk(b, d.frame, row[1] != 0.0, d.desk_id, monitor);
+      AddDesk(b, d.frame, row[1] != 0.0, number, d.desk_id, monitor);
       L.desks.push_back(d);
     }
   }
