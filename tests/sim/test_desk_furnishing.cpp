@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "evermap/sim/environment.h"
 #include "evermap/sim/renderer.h"
 #include "evermap/sim/rig_options.h"
 #include "test_world_util.h"
@@ -25,15 +26,6 @@ using testing::OfficeText;
 // 58 deg, 320 x 240, 1.0 m above the floor, 0.12 m ahead, 5 m range.
 const RgbdOptions kRgbd;
 
-Eigen::Isometry3d CameraAt(const Place& p) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translate(Eigen::Vector3d(p.xy.x() + kRgbd.mount_x_m * std::cos(p.yaw),
-                                 p.xy.y() + kRgbd.mount_x_m * std::sin(p.yaw),
-                                 kRgbd.mount_height_m));
-  pose.rotate(Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()));
-  return pose;
-}
-
 const Place& PlaceNamed(const World& w, const std::string& name) {
   for (const Place& p : w.places()) {
     if (p.name == name) return p;
@@ -42,7 +34,9 @@ const Place& PlaceNamed(const World& w, const std::string& name) {
 }
 
 cv::Mat Depth(const Renderer& renderer, const Place& p) {
-  return renderer.RenderRgbd(CameraAt(p), kRgbd.camera, kRgbd.max_range_m).depth;
+  const Eigen::Isometry3d camera =
+      MountPose({p.xy.x(), p.xy.y(), p.yaw}, kRgbd.mount_x_m, kRgbd.mount_height_m);
+  return renderer.RenderRgbd(camera, kRgbd.camera, kRgbd.max_range_m).depth;
 }
 
 // Fraction of pixels whose depth differs by more than 10 cm (a return in one
